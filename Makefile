@@ -36,10 +36,14 @@ help:
 
 env: $(ENV_STAMP)
 
+# Packages the dependencies pull in that the pack removes again (why: environment.txt).
+NOT_INSTALLED = rfc3987-syntax lark
+
 $(ENV_STAMP): environment.txt lib/pyproject.toml
 	@test -x $(PY) || $(PYTHON3) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -r environment.txt
+	$(PY) -m pip uninstall --quiet --yes $(NOT_INSTALLED)
 	$(PY) -m pip install --quiet --no-deps -e lib
 	@touch $@
 
@@ -51,7 +55,7 @@ book: $(ENV_STAMP)
 	$(PY) tools/build.py
 
 rebuild: $(ENV_STAMP)
-	$(PY) tools/build.py --all
+	$(PY) tools/build.py --all $(BUILD_ARGS)
 
 # `make test`: the unit tests and nbval (test-suite), the homework grading tests
 # (test-grading), then the browser check of the HTML book (test-browser), in that order;
@@ -62,14 +66,17 @@ test: test-suite test-grading test-browser
 # two workers (pytest-xdist): `--dist loadfile` keeps each notebook's cells together in one
 # worker, and tests/conftest.py hands out the long files (the build test, the notebooks)
 # first (`--no-loadscope-reorder` keeps that order). nbval re-executes the committed
-# notebooks in fresh kernels and compares every output; the chapters' files go to a scratch
-# folder meanwhile. Hypothesis runs one derandomized profile (tests/conftest.py), CI or not.
+# notebooks and compares every output, on one warmed kernel per worker that is reset to a
+# fresh kernel's state before each notebook (tests/nbval_kernels.py; NBVAL_KERNELS=fresh for
+# nbval's own fresh kernels); the chapters' files go to a scratch folder meanwhile.
+# Hypothesis runs one derandomized profile (tests/conftest.py), CI or not.
 RUFF ?= $(VENV)/bin/ruff
+NBVAL_KERNELS ?= warm
 
 test-suite: $(ENV_STAMP)
 	$(RUFF) check --quiet --output-format concise --select F,B lib tools tests
-	SMALLPERT_BOOK_DIR=$$(mktemp -d) $(PY) -m pytest -q -p no:cacheprovider -n 2 --dist loadfile \
-	  --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval-sanitize.cfg \
+	SMALLPERT_BOOK_DIR=$$(mktemp -d) SMALLPERT_NBVAL_KERNELS=$(NBVAL_KERNELS) $(PY) -m pytest -q \
+	  -p no:cacheprovider -p tests.nbval_kernels -n 2 --dist loadfile --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval-sanitize.cfg \
 	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py \
 	  --ignore=tests/test_pdf.py tests book/notebooks
 

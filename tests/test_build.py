@@ -19,7 +19,6 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-BUILD = ROOT / "tools" / "build.py"
 HEADER = """---
 jupytext:
   text_representation:
@@ -44,7 +43,8 @@ def new_tree(root: Path, chapters: dict, lib: bool = False) -> Path:
     for name in ("matplotlibrc", "environment.txt"):
         shutil.copy(ROOT / name, root / name)
     (root / "tools").mkdir()
-    shutil.copy(BUILD, root / "tools" / "build.py")
+    for tool in ("build.py", "kernel_state.py"):
+        shutil.copy(ROOT / "tools" / tool, root / "tools" / tool)
     if lib:
         shutil.copytree(ROOT / "lib" / "smallpert", root / "lib" / "smallpert",
                         ignore=shutil.ignore_patterns("__pycache__"))

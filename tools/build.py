@@ -16,7 +16,7 @@ it every time and a deleted or damaged output is noticed.
 
 Chapters execute up to two at a time (``--jobs``), all driven from this one process by
 nbclient (every CLI start would pay the import of nbformat and jupytext again); each worker
-reuses one kernel, reset before every chapter to the state of a fresh one (see ``RESET``).
+reuses one kernel, reset before every chapter to the state of a fresh one (tools/kernel_state.py).
 
 Faults. A failing cell or a dying kernel stops the build with the chapter, the cell and
 the error; Ctrl-C stops it with one line. Publishing is journaled: a chapter executes
@@ -43,6 +43,8 @@ import threading
 import time
 from pathlib import Path
 
+from kernel_state import WARMUP, kernel_env, number_like_a_fresh_kernel, reset_code
+
 ROOT = CHAPTERS = BOOK = NOTEBOOKS = STAGING = STATE = None  # set by set_root()
 KINDS = ("figures", "tables")  # a chapter's output folders, book/<kind>/<chapter>
 
@@ -64,7 +66,7 @@ set_root(Path(__file__).resolve().parents[1])
 # about 2 s when imported. Notebook schemas use no IRI format, so the build goes without it.
 sys.modules.setdefault("rfc3987_syntax", None)
 # Inputs of every chapter besides the ones its kernel reports.
-COMMON_INPUTS = ["matplotlibrc", "environment.txt", "tools/build.py"]
+COMMON_INPUTS = ["matplotlibrc", "environment.txt", "tools/build.py", "tools/kernel_state.py"]
 # Folders whose files a kernel may report as loaded: hashed up front, before any chapter runs.
 INPUT_DIRS = ["lib", "data"]
 JOBS = 2
@@ -143,23 +145,6 @@ def outputs_digest(base: Path, name: str) -> str:
         if p.is_file():
             h.update(f"{p.relative_to(base)}\0{sha256(p)}\0".encode())
     return h.hexdigest()
-
-
-def kernel_env(book_dir: Path) -> dict:
-    env = dict(os.environ)
-    env.update({
-        "SMALLPERT_BOOK_DIR": str(book_dir),
-        "MATPLOTLIBRC": str(ROOT / "matplotlibrc"),
-        "SOURCE_DATE_EPOCH": "0",
-        "PYTHONHASHSEED": "0",
-        # single-threaded BLAS: the same floating-point reductions on every run
-        "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
-        "PYDEVD_DISABLE_FILE_VALIDATION": "1",
-    })
-    env.pop("MPLBACKEND", None)
-    if (ROOT / "lib" / "smallpert").is_dir():  # the built tree's own library, whatever is installed
-        env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT / "lib"), env.get("PYTHONPATH")]))
-    return env
 
 
 def load_state() -> dict:
@@ -272,56 +257,9 @@ class ChapterFailed(Exception):
     pass
 
 
-# Kernel reuse. Starting a kernel and importing numpy, scipy, python-control, sympy and
-# matplotlib costs about 3 s, more than many chapters take to run. So each of the JOBS
-# workers keeps one kernel and runs its chapters in it one after the other; before each
-# chapter a reset cell gives it the state of a fresh kernel: the user namespace cleared,
-# smallpert re-imported from scratch (which also makes the dependency probe exact), the
-# matplotlib, numpy-printing, warnings and python-control settings of a fresh kernel
-# restored, figures closed. nbval then re-executes every notebook in a *fresh* kernel
-# and compares all outputs, so anything the reset missed fails the tests.
-# ``--fresh-kernels`` runs one kernel per chapter instead.
-#
-# python-control names an unnamed system "sys[N]" from a class-wide counter. Version
-# 0.10.2 has no public way to reset it (the counter is the private
-# ``InputOutputSystem._idCounter``, read only when a system is created without a name), and
-# re-importing python-control per chapter would cost what kernel reuse saves. The chapters
-# name the systems they show, and reprs omit generic names, so the counter rarely reaches
-# a notebook; the reset below sets it to a fresh kernel's value for the cases where it
-# does, and tests/test_build.py checks that an unnamed system is "sys[0]" in every chapter.
-WARMUP = """\
-import sys as _sys, warnings as _warnings
-import numpy as _np
-import matplotlib as _mpl
-import matplotlib.pyplot as _plt
-import scipy.linalg, scipy.integrate, scipy.optimize, sympy, control
-_sys._smallpert_build_snapshot = {
-    "rc": dict(_mpl.rcParams), "np": _np.get_printoptions(), "warnings": list(_warnings.filters),
-    "control": dict(control.config.defaults),
-}
-del _sys, _warnings, _np, _mpl, _plt
-"""
-
-RESET = """\
-%reset -f
-import os as _os, sys as _sys, warnings as _warnings
-_os.chdir({chapters!r})
-_os.environ["SMALLPERT_BOOK_DIR"] = {stage!r}
-for _name in [_n for _n in _sys.modules if _n == "smallpert" or _n.startswith("smallpert.")]:
-    del _sys.modules[_name]
-_snap = _sys._smallpert_build_snapshot
-_warnings.filters[:] = _snap["warnings"]
-import numpy as _np, matplotlib as _mpl, matplotlib.pyplot as _plt, control as _control
-_plt.close("all")
-with _warnings.catch_warnings():
-    _warnings.simplefilter("ignore")
-    _mpl.rcParams.update(_snap["rc"])
-_np.set_printoptions(**_snap["np"])
-_control.config.defaults.clear()
-_control.config.defaults.update(_snap["control"])
-_control.iosys.InputOutputSystem._idCounter = 0
-del _os, _sys, _warnings, _np, _mpl, _plt, _control, _snap
-"""
+# Kernel reuse: each of the JOBS workers keeps one kernel, warmed up once and reset to a
+# fresh kernel's state before each chapter (tools/kernel_state.py says how, and how that is
+# checked). ``--fresh-kernels`` runs one kernel per chapter instead.
 
 
 class Worker:
@@ -348,7 +286,7 @@ class Worker:
 
         self.km = AsyncKernelManager(kernel_name="python3")
         await self.km.start_kernel(extra_arguments=["--IPKernelApp.log_level=ERROR"],
-                                   env=kernel_env(STAGING), cwd=str(CHAPTERS))
+                                   env=kernel_env(ROOT, STAGING), cwd=str(CHAPTERS))
         warm = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(WARMUP)])
         client = NotebookClient(warm, km=self.km, timeout=TIMEOUT)
         await client.async_execute()
@@ -381,8 +319,7 @@ async def execute_chapter(name: str, worker: Worker, state: dict, hashes: Hashes
     stage.mkdir(parents=True)
     offset = 0 if worker.fresh else 1
     if not worker.fresh:
-        nb.cells.insert(0, nbformat.v4.new_code_cell(RESET.format(chapters=str(CHAPTERS), stage=str(stage)),
-                                                    id="build-reset"))
+        nb.cells.insert(0, nbformat.v4.new_code_cell(reset_code(CHAPTERS, str(stage)), id="build-reset"))
     nb.cells.append(nbformat.v4.new_code_cell(PROBE, id="build-probe"))
     current = []  # index of the cell executing, for the report of a failure
 
@@ -398,7 +335,7 @@ async def execute_chapter(name: str, worker: Worker, state: dict, hashes: Hashes
                             on_cell_start=on_cell_start)
     worker.client = client
     try:
-        await client.async_execute(env=kernel_env(stage))
+        await client.async_execute(env=kernel_env(ROOT, stage))
     except (CellExecutionError, CellTimeoutError, DeadKernelError) as exc:
         shutil.rmtree(stage, ignore_errors=True)
         index = current[0] if current else -1
@@ -421,15 +358,7 @@ async def execute_chapter(name: str, worker: Worker, state: dict, hashes: Hashes
     text = "".join(o.get("text", "") for o in probe.get("outputs", []) if o.get("output_type") == "stream")
     deps = [rel(f) for f in json.loads(text.strip().splitlines()[-1])]
     deps = [d for d in deps if not d.startswith("/")]  # only the project's own files
-    # execution counts as a fresh kernel numbers them, whatever ran before in this one
-    count = 0
-    for cell in nb.cells:
-        if cell.get("cell_type") == "code":
-            count += 1
-            cell["execution_count"] = count
-            for out in cell.get("outputs", []):
-                if "execution_count" in out:
-                    out["execution_count"] = count
+    number_like_a_fresh_kernel(nb)
     clean_notebook(nb)
     (stage / "notebooks").mkdir()
     with open(stage / "notebooks" / f"{name}.ipynb", "w", encoding="utf-8", newline="\n") as fh:

@@ -32,6 +32,8 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from kernel_state import number_like_a_fresh_kernel
+
 ROOT = Path(__file__).resolve().parents[1]
 MASTERS = ROOT / "chapters" / "homework"
 OUT = ROOT / "book" / "homework"
@@ -42,7 +44,7 @@ TIMEOUT = 120
 
 
 def common_inputs() -> list[Path]:
-    files = [Path(__file__), ROOT / "environment.txt", ROOT / "matplotlibrc"]
+    files = [Path(__file__), Path(__file__).with_name("kernel_state.py"), ROOT / "environment.txt", ROOT / "matplotlibrc"]
     files += sorted((ROOT / "lib" / "smallpert").rglob("*.py"))
     files += sorted((ROOT / "data").rglob("*.toml"))
     return files
@@ -158,14 +160,7 @@ def execute(ex: str, nb) -> None:
                             extra_arguments=["--IPKernelApp.log_level=ERROR",
                                              "--InlineBackend.figure_formats=svg"])
     client.execute(env=env)
-    count = 0
-    for cell in nb.cells:
-        if cell.get("cell_type") == "code":
-            count += 1
-            cell["execution_count"] = count
-            for out in cell.get("outputs", []):
-                if "execution_count" in out:
-                    out["execution_count"] = count
+    number_like_a_fresh_kernel(nb)
 
 
 def main(argv=None) -> int:

@@ -3,6 +3,8 @@
 :func:`audit` returns one :class:`Item` per equation number: the derived form, the printed
 form made comparable (the print's shorthand symbols C_X|0, C_Tu|0 ... replaced by their
 values from the derived model), and, for a misprint, the entries expected to differ.
+The derivation takes about 5 s of sympy; its result is cached on disk like the other
+derivations (:mod:`smallpert.symbolic.cache`, keyed on the source of this package).
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import sympy as sp
 from . import derivatives as D
 from . import printed_derivatives as P
 from . import thrust as th
+from .cache import cached
 from .render import difference
 
 __all__ = ["Item", "audit", "LAWS"]
@@ -73,6 +76,16 @@ def _mu(expr):
 
 
 def audit() -> list[Item]:
+    """One :class:`Item` per equation number of 16.148-16.193 (read from the cache if there)."""
+    return [Item(*fields) for fields in _audit_fields()]
+
+
+@cached
+def _audit_fields() -> list[tuple]:
+    return [(i.number, i.what, i.derived, i.printed, i.differs, i.note, i.extra) for i in _derive()]
+
+
+def _derive() -> list[Item]:
     h = D.hatted()
     hb = D.hatted(bryan=False)
     sh = _shorthand()
