@@ -35,6 +35,7 @@ integrator, and the tests check that their Jacobians agree.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -207,12 +208,10 @@ def model_for(fc, Tmax: float = 4 * 205e3, thrust_law: str | None = None,
 
     eta = THRUST_LAWS[choice("thrust_law", thrust_law or fc.thrust_law, sorted(THRUST_LAWS))]
     vals = _values(fc, Tmax, eta, density)
-    r, Mx, Rx, Ru = symbolic_jacobians(eta)
-    psub = {s: vals[s.name] for s in PARAMETERS}
-    args = (list(RATES), list(STATES), list(INPUTS))
+    p = [vals[s.name] for s in PARAMETERS]
 
-    def lam(expr):
-        return sp.lambdify(args, expr.xreplace(psub), modules="numpy", cse=True)
+    def lam(f):
+        return lambda xdot, x, u: f(xdot, x, u, p)
 
     # trim: level flight in stability axes, W0 = Theta0 ... = 0 except Theta0 = gamma0
     U0 = fc.U0
@@ -225,7 +224,16 @@ def model_for(fc, Tmax: float = 4 * 205e3, thrust_law: str | None = None,
     dT0 = T0 / Tmax
     u0 = np.array([dT0, 0.0, 0.0, 0.0])
     return RigidBodyModel(fc=fc, Tmax=Tmax, eta=eta, values=vals, x0=x0, u0=u0,
-                          _r=lam(r), _Mx=lam(Mx), _Rx=lam(Rx), _Ru=lam(Ru), _act=lam(symbolic_actions(eta)))
+                          **{k: lam(f) for k, f in zip(("_r", "_Mx", "_Rx", "_Ru", "_act"), _lambdified(eta), strict=True)})
+
+
+@functools.lru_cache(maxsize=None)
+def _lambdified(eta: int) -> tuple:
+    """r, dr/dxdot, dr/dx, dr/du and the actions as numpy functions of (rates, states,
+    inputs, parameters): lambdified once per thrust law and process (half a second each
+    time), every flight condition then only supplies its parameter values."""
+    args = (list(RATES), list(STATES), list(INPUTS), list(PARAMETERS))
+    return tuple(sp.lambdify(args, e, modules="numpy", cse=True) for e in (*symbolic_jacobians(eta), symbolic_actions(eta)))
 
 
 def simulate(model: RigidBodyModel, t_eval, x0=None, u_fun=None, rtol: float = 1e-9,
