@@ -15,6 +15,11 @@ export MKL_NUM_THREADS := 1
 export SOURCE_DATE_EPOCH := 0
 export MATPLOTLIBRC := $(CURDIR)/matplotlibrc
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
+# Python's bytecode caches (__pycache__, git-ignored) are written even where the environment
+# turns them off (PYTHONDONTWRITEBYTECODE, set on this project's machines): without them every
+# test worker compiles again, and pytest rewrites again the asserts of, each module it
+# imports (pytest's plugin packages included): about 1.3 s a process, on every run.
+unexport PYTHONDONTWRITEBYTECODE
 
 .PHONY: all book rebuild test test-suite test-grading test-browser test-pdf test-explore unit nbval lab clean bench env html pdf help
 

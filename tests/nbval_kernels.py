@@ -12,11 +12,13 @@ every committed file back byte for byte, so state that leaked past the reset sho
 ``SMALLPERT_NBVAL_KERNELS=fresh`` keeps nbval's own fresh kernels.
 """
 
+import logging
 import os
 import sys
 import tempfile
 from pathlib import Path
 
+import nbval.kernel
 import nbval.plugin
 from nbval.kernel import RunningKernel
 
@@ -61,6 +63,10 @@ def _teardown(self):
 
 
 _nbval_teardown = nbval.plugin.IPyNbFile.teardown
+# nbval pretty-prints every kernel message for a debug log line, logged or not: about 1.5 s
+# over the book's notebooks (their explorables are megabytes of HTML). Only when the log is off.
+if not nbval.kernel.logger.isEnabledFor(logging.DEBUG):
+    nbval.kernel.pformat = lambda msg: "(message)"
 # nbval's kernels inherit this environment: make it the build's kernel environment, with
 # the chapters' files going to a scratch folder unless one is given
 os.environ.update(kernel_env(ROOT, os.environ.get("SMALLPERT_BOOK_DIR") or tempfile.mkdtemp(prefix="nbval-book-")))
