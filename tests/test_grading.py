@@ -20,10 +20,15 @@ GRADE = ROOT / "tools" / "grade.py"
 pytestmark = pytest.mark.grading
 
 # The whole adversarial set plus two honest solutions must grade within this bound (s), on
-# the CI machine (2 cores) under the sandbox limits below (cell 20 s, notebook 40 s). An idle
-# machine needs about a third of it; the slack is for a loaded one.
-TIME_BOUND = 180.0
-LIMITS = ["--cell-timeout", "20", "--notebook-timeout", "40", "--memory-mb", "3072", "--output-mb", "1"]
+# the CI machine (2 cores) under the sandbox limits below. The limits are tighter than
+# tools/grade.py's defaults so that the looping attacker, which outlives its cell's limit
+# by swallowing the interrupt and is stopped at the notebook's, costs 20 s and not 40; the
+# honest solutions' slowest cell takes about a second. An idle machine grades the set in
+# about a sixth of the bound; the slack is for a loaded one.
+CELL_S, NOTEBOOK_S = 10, 20
+TIME_BOUND = 120.0
+LIMITS = ["--cell-timeout", str(CELL_S), "--notebook-timeout", str(NOTEBOOK_S), "--memory-mb", "3072",
+          "--output-mb", "1"]
 
 
 def bwrap_works() -> bool:
@@ -149,7 +154,7 @@ def test_within_time_bound(graded):
 
 
 @pytest.mark.parametrize("name, words", [
-    ("loop", "ran longer than 40 s"), ("exit", "kernel died"), ("memory", "MemoryError"),
+    ("loop", f"ran longer than {NOTEBOOK_S} s"), ("exit", "kernel died"), ("memory", "MemoryError"),
     ("flood", "passed the cap"),
 ])
 def test_feedback_says_what_happened(graded, name, words):
