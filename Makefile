@@ -92,11 +92,12 @@ test-grading: $(ENV_STAMP)
 	$(PY) -m pytest -q -p no:cacheprovider -n 2 --dist loadfile -m grading tests/test_grading.py tests/test_homework.py
 
 # Every page of the HTML book in headless Chromium, offline (tests/test_browser.py), and
-# every explorable moved by its slider (tests/test_explorables_browser.py); the
+# every explorable moved by its slider (tests/test_explorables_browser.py), the two files
+# side by side, each with its own browser (two cores, two renderers); the
 # site is brought up to date first (incremental). Skips, and says so, without chromium.
 test-browser: html
 	@test -x $(CHROMIUM) || echo "test-browser: SKIPPED, no browser at $(CHROMIUM) (apt-get install -y chromium)"
-	$(PY) -m pytest -q -p no:cacheprovider -rs tests/test_browser.py tests/test_explorables_browser.py
+	$(PY) -m pytest -q -p no:cacheprovider -rs -n 2 --dist loadfile tests/test_browser.py tests/test_explorables_browser.py
 
 # The PDF read back with pdftotext (tests/test_pdf.py); builds the PDF first (slow).
 test-pdf: pdf

@@ -114,6 +114,23 @@ def browser():
         b.close()
 
 
+@pytest.fixture(scope="module")
+def pages(browser):
+    """``pages(stem)``: the chapter page and its log, opened once for all the tests that read it
+    (loading a page of megabytes and starting its Bokeh documents takes about two seconds).
+    Each test sets the sliders it reads, so what an earlier test moved does not matter."""
+    opened = {}
+
+    def get(stem):
+        if stem not in opened:
+            opened[stem] = open_page(browser, stem)
+        return opened[stem]
+
+    yield get
+    for page, _ in opened.values():
+        page.close()
+
+
 def open_page(browser, stem):
     page = browser.new_page()
     log = {"errors": [], "outside": []}
@@ -153,8 +170,8 @@ def check_response(page, name, v, s):
 
 
 @pytest.mark.parametrize("stem", [s for s in PAGES if s != "16-6-modes-and-stability"])
-def test_root_locus_explorables(browser, stem):
-    page, log = open_page(browser, stem)
+def test_root_locus_explorables(pages, stem):
+    page, log = pages(stem)
     names = page.eval_on_selector_all(".smallpert-explorable", "els => els.map(e => e.dataset.name)")
     assert names == PAGES[stem]
     for name in names:
@@ -178,26 +195,24 @@ def test_root_locus_explorables(browser, stem):
             assert shown["text"] != before["text"]
             check_response(page, name, v, s)
     assert log["errors"] == [] and log["outside"] == []
-    page.close()
 
 
 @pytest.mark.parametrize("name, v, words", [
     ("k_u", 0.0, "phugoid level 2"), ("k_u", 0.02, "phugoid_real level worse than 3"),
     ("k_theta", 0.25, "phugoid level 1"), ("k_r-washout", 0.0, "Dutch roll level 2")])
-def test_levels_step_with_the_slider(browser, name, v, words):
+def test_levels_step_with_the_slider(pages, name, v, words):
     """The flying-quality level shown for the nearest grid point: open loop the phugoid and
     the Dutch roll of condition 2 are Level 2 (16.9's tables); a positive speed gain splits
     the phugoid into an unstable real pair."""
-    page, log = open_page(browser, "16-9-flying-qualities")
+    page, log = pages("16-9-flying-qualities")
     wait_readout(page, name)
     page.evaluate(SET, [f"{name}-slider", v])
     assert words in page.evaluate(READ, name)["text"]
     assert log["errors"] == [] and log["outside"] == []
-    page.close()
 
 
-def test_matrix_explorable(browser):
-    page, log = open_page(browser, "16-6-modes-and-stability")
+def test_matrix_explorable(pages):
+    page, log = pages("16-6-modes-and-stability")
     wait_readout(page, "matrix-2x2")
     for A in ([[0.0, 1.0], [-2.0, -0.5]], [[-1.0, 0.5], [0.3, -0.2]], [[0.2, 1.5], [1.0, -0.4]]):
         for i in range(4):
@@ -220,7 +235,6 @@ def test_matrix_explorable(browser):
         for k in (37, 200):
             assert np.allclose([x1[k], x2[k]], expm(np.array(A) * t[k]) @ [1.0, 0.0], atol=1e-9)
     assert log["errors"] == [] and log["outside"] == []
-    page.close()
 
 
 @pytest.mark.parametrize("stem", PAGES)
