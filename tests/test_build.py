@@ -60,10 +60,17 @@ def command(root, *args):
 
 def build(root, *args, fault=None):
     env = dict(os.environ)
-    if fault:
-        env["SMALLPERT_BUILD_FAULT"] = fault
-    res = subprocess.run(command(root, *args), capture_output=True, text=True, timeout=300, env=env)
-    return res.returncode, res.stdout + res.stderr
+    if not fault:
+        res = subprocess.run(command(root, *args), capture_output=True, text=True, timeout=300, env=env)
+        return res.returncode, res.stdout + res.stderr
+    # A build killed by its fault leaves its kernel to notice the dead parent by itself, some
+    # seconds later; output goes to a file so as not to wait for the kernel to close a pipe.
+    env["SMALLPERT_BUILD_FAULT"] = fault
+    with open(root / f"fault-{fault}.log", "w+") as log:
+        code = subprocess.run(command(root, *args), stdout=log, stderr=subprocess.STDOUT, timeout=300,
+                              env=env).returncode
+        log.seek(0)
+        return code, log.read()
 
 
 def notebook(root, name) -> str:
