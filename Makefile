@@ -21,14 +21,15 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # imports (pytest's plugin packages included): about 1.3 s a process, on every run.
 unexport PYTHONDONTWRITEBYTECODE
 
-.PHONY: all book rebuild test test-suite test-grading test-browser test-pdf test-explore unit nbval lab clean bench env html pdf help
+.PHONY: all book rebuild test test-suite test-grading test-browser test-pdf test-explore unit lab clean bench env html pdf help
 
 all: book
 
 help:
 	@echo "make          set up .venv, execute the chapters whose inputs or outputs changed"
-	@echo "make rebuild  execute every chapter"
-	@echo "make test     ruff, unit tests + notebook validation (nbval), then the browser check of the HTML book"
+	@echo "make rebuild  execute every chapter (BUILD_ARGS=--fresh-kernels: a new kernel for each)"
+	@echo "make test     ruff, unit tests + notebook validation (nbval), the grading tests, then the browser check of the HTML book"
+	@echo "make test-suite  ruff, unit tests + nbval alone (NBVAL_KERNELS=fresh: a new kernel per notebook)"
 	@echo "make test-explore  property tests with random seeds and more examples"
 	@echo "make lab      JupyterLab on chapters/ (jupytext pairing)"
 	@echo "make html     the HTML book (Jupyter Book) in book/_build/site"
