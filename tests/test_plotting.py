@@ -76,3 +76,26 @@ def test_published_modes_skip_what_a_table_does_not_give():
     assert len(axs[0].lines) == 2 and len(axs[1].lines) == 1
     assert [t.get_text() for t in axs[0].texts] == ["F-104"] and not axs[1].texts
     plt.close(fig)
+
+
+def test_computed_modes_and_damping_floors():
+    """Circles for the 747, squares for another aircraft, no phugoid point without a zeta;
+    one floor per level and category at the specification's own values."""
+    from types import SimpleNamespace as Mode
+
+    import matplotlib.pyplot as plt
+
+    from smallpert.flying_qualities import LEVELS, load_spec
+
+    fig, axs = plt.subplots(1, 2)
+    cases = [("Boeing 747", {"short_period": Mode(zeta=0.6, omega_n=0.9), "phugoid": Mode(zeta=0.04, omega_n=0.07)}),
+             ("Navion", {"short_period": Mode(zeta=0.7, omega_n=3.6), "phugoid": Mode(zeta=None, omega_n=None)})]
+    plotting.computed_modes(axs, cases)
+    assert [(line.get_marker(), tuple(line.get_xdata())) for line in axs[0].lines] == [("o", (0.6,)), ("s", (0.7,))]
+    assert [tuple(line.get_ydata()) for line in axs[1].lines] == [(0.07,)]
+    spec = load_spec()
+    plotting.damping_floors(axs, spec, LEVELS)
+    floors = [line.get_xdata()[0] for line in axs[0].lines[2:]]
+    assert floors == [spec.limit("short_period", lv, "III", cat).values["zeta_min"] for cat in "BC" for lv in LEVELS]
+    assert axs[1].lines[-1].get_xdata()[0] == spec.limit("phugoid", 1, "III", "B").values["zeta_min"] == 0.04
+    plt.close(fig)

@@ -12,7 +12,7 @@ import numpy as np
 __all__ = ["style", "phasor_diagram", "root_locus", "time_history", "new_figure", "s_plane",
            "root_geometry", "root_path", "state_panels", "tracked_locus", "body_stability_axes",
            "stacked_histories", "curve_and_tangent", "matrix_magnitude", "level_boxes", "mark_aircraft",
-           "published_modes"]
+           "published_modes", "computed_modes", "damping_floors"]
 
 def style() -> None:
     """Apply the book's matplotlib settings: matplotlib's defaults updated with the project's
@@ -289,3 +289,31 @@ def published_modes(axs, points, markers, *, annotate: str):
                 if group == annotate:
                     ax.annotate(label.split(" (")[0], (z, w), textcoords="offset points", xytext=(4, 2), fontsize=6)
     return axs
+
+
+def computed_modes(axs, cases):
+    """Short period (axs[0]) and phugoid (axs[1]) of the aircraft computed in the book,
+    zeta against omega_n (Figure 16.9-E): ``cases`` holds (aircraft name, modes by name);
+    the Boeing 747's conditions are circles, any other aircraft's squares. A phugoid split
+    into two real roots (no zeta) is left out."""
+    for name, modes in cases:
+        style = dict(marker="o" if name == "Boeing 747" else "s", color="C0" if name == "Boeing 747" else "C3",
+                     ms=6, ls="")
+        axs[0].plot(modes["short_period"].zeta, modes["short_period"].omega_n, **style)
+        ph = modes.get("phugoid")
+        if ph is not None and ph.zeta is not None:
+            axs[1].plot(ph.zeta, ph.omega_n, **style)
+    return axs
+
+
+def damping_floors(axs, spec, levels):
+    """The damping floors of a flying-qualities specification as vertical lines (Figure
+    16.9-E): the short period's of Class III for each of ``levels``, Category B solid and C
+    dashed (MIL-F-8785C Table IV), on axs[0]; the phugoid's Level 1 (3.2.1.2) on axs[1]."""
+    for category, ls in (("B", "-"), ("C", "--")):
+        for level in levels:
+            axs[0].axvline(spec.limit("short_period", level, "III", category).values["zeta_min"],
+                           color="0.5", ls=ls, lw=0.8)
+    axs[1].axvline(spec.limit("phugoid", 1, "III", "B").values["zeta_min"], color="0.5", lw=0.8)
+    return axs
+
