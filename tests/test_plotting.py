@@ -99,3 +99,20 @@ def test_computed_modes_and_damping_floors():
     assert floors == [spec.limit("short_period", lv, "III", cat).values["zeta_min"] for cat in "BC" for lv in LEVELS]
     assert axs[1].lines[-1].get_xdata()[0] == spec.limit("phugoid", 1, "III", "B").values["zeta_min"] == 0.04
     plt.close(fig)
+
+
+def test_mode_roots_one_colour_per_case_one_label_each():
+    from types import SimpleNamespace as Mode
+
+    import matplotlib.pyplot as plt
+
+    fig, axs = plt.subplots(1, 2)
+    cases = [("a", [Mode(name="roll", eigenvalues=[-1.0]), Mode(name="dutch_roll", eigenvalues=[-0.1 + 1j, -0.1 - 1j]),
+                    Mode(name="range", eigenvalues=[0.0])]),
+             ("b", [Mode(name="dutch_roll", eigenvalues=[-0.2 + 2j, -0.2 - 2j])])]
+    plotting.mode_roots(axs, cases, {"roll": "^", "dutch_roll": "o"}, label_mode="dutch_roll")
+    for ax in axs:  # the range root has no marker: not drawn
+        assert [(line.get_marker(), line.get_color()) for line in ax.lines] == [("^", "C0"), ("o", "C0"), ("o", "C1")]
+        assert ax.get_legend_handles_labels()[1] == ["a", "b"]
+        assert tuple(ax.lines[2].get_ydata()) == (2.0, -2.0)
+    plt.close(fig)

@@ -12,7 +12,7 @@ import numpy as np
 __all__ = ["style", "phasor_diagram", "root_locus", "time_history", "new_figure", "s_plane",
            "root_geometry", "root_path", "state_panels", "tracked_locus", "body_stability_axes",
            "stacked_histories", "curve_and_tangent", "matrix_magnitude", "level_boxes", "mark_aircraft",
-           "published_modes", "computed_modes", "damping_floors"]
+           "published_modes", "computed_modes", "damping_floors", "mode_roots"]
 
 def style() -> None:
     """Apply the book's matplotlib settings: matplotlib's defaults updated with the project's
@@ -315,5 +315,20 @@ def damping_floors(axs, spec, levels):
             axs[0].axvline(spec.limit("short_period", level, "III", category).values["zeta_min"],
                            color="0.5", ls=ls, lw=0.8)
     axs[1].axvline(spec.limit("phugoid", 1, "III", "B").values["zeta_min"], color="0.5", lw=0.8)
+    return axs
+
+
+def mode_roots(axs, cases, markers, *, label_mode: str):
+    """The roots of several aircraft or conditions on every axis of ``axs`` (Figure 16.37):
+    ``cases`` holds (label, modes), a mode having ``name`` and ``eigenvalues``; ``markers``
+    maps the names to draw to a marker; case k is drawn in colour Ck, and its ``label_mode``
+    carries its label into the legend."""
+    for k, (label, modes) in enumerate(cases):
+        for mode in modes:
+            if mode.name in markers:
+                ev = np.asarray(mode.eigenvalues)
+                for ax in axs:
+                    ax.plot(ev.real, ev.imag, markers[mode.name], color=f"C{k}", ms=6, ls="",
+                            label=label if mode.name == label_mode else None)
     return axs
 
