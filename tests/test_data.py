@@ -196,3 +196,21 @@ def test_class_and_flight_phase(b747, tmp_path):
     with pytest.raises(DataError) as err:
         load_aircraft(write(tmp_path, GOOD.replace('mach = 0.25', 'mach = 0.25\nflight_phase = "D"')))
     assert err.value.field == "flight_phase" and err.value.condition == "1"
+
+
+def test_a_file_is_parsed_once_per_content(tmp_path):
+    """load_aircraft hands out the same (immutable) object for an unchanged file, and a new
+    one as soon as the content changes, even at the same size and in the same second."""
+    from smallpert.paths import data_dir
+
+    text = (data_dir() / "aircraft" / "navion.toml").read_text(encoding="utf-8")
+    path = tmp_path / "navion.toml"
+    path.write_text(text, encoding="utf-8")
+    first = load_aircraft(path)
+    assert load_aircraft(path) is first
+    weight = re.search(r'^weight = "([0-9.]+) lbf"', text, re.M)
+    assert weight, "the Navion file gives its weight in lbf"
+    path.write_text(text.replace(weight.group(0), weight.group(0).replace(weight.group(1), "2851")), encoding="utf-8")
+    second = load_aircraft(path)
+    assert second is not first
+    assert second.condition("1").m == pytest.approx(first.condition("1").m * 2851 / float(weight.group(1)))

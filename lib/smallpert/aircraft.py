@@ -221,11 +221,29 @@ def _condition_sort_key(cid: str):
     return (0, int(cid), cid) if cid.isascii() and cid.isdigit() else (1, 0, cid)
 
 
+# Aircraft already parsed, by file, with the parsed TOML they came from. Parsing (every
+# quantity through pint, every field validated) takes milliseconds a file, and chapters and
+# tests load the same few files hundreds of times; an Aircraft is immutable (frozen
+# dataclasses, read-only mappings), so one parse serves every later load of the same content.
+_PARSED: dict[str, tuple[str, "Aircraft"]] = {}
+
+
 def load_aircraft(name_or_path) -> Aircraft:
     """Load and validate an aircraft file: a name under ``data/aircraft/`` or a path."""
     path = resolve(name_or_path, data_dir() / "aircraft", what="aircraft")
     file = str(path)
     raw = read_toml(path, what="aircraft")
+    content = repr(raw)
+    hit = _PARSED.get(file)
+    if hit is not None and hit[0] == content:
+        return hit[1]
+    aircraft = _parse_aircraft(raw, path)
+    _PARSED[file] = (content, aircraft)
+    return aircraft
+
+
+def _parse_aircraft(raw: dict, path) -> Aircraft:
+    file = str(path)
     top = read_table(raw, _TOP, Where(file))
     geometry = read_table(top["geometry"], _GEOMETRY, Where(file, path="geometry"))
     g = top["gravity"] if top["gravity"] is not None else STANDARD_GRAVITY

@@ -224,6 +224,7 @@ def tail_derivatives() -> dict:
     return out
 
 
+@cached
 def table_16_2(law: str = "constant_thrust") -> dict:
     """The derivatives of Table 16.2 in the printed variables (mu0, tail geometry) for one law."""
     d = dict(hatted())

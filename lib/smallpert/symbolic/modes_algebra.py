@@ -107,6 +107,7 @@ def modal_decomposition():
             "exp(A t) x0": sp.simplify((A * t).exp() * x0), "W V": sp.simplify(W * V)}
 
 
+@cached  # seconds of sympy (the determinant of a generic 4 x 4 similarity): cached on disk
 def block_determinant():
     """det(sI - A) of a block-diagonal A (16.132-16.133) and of T A T^-1 (16.209-16.210), for
     generic 2 x 2 blocks and a generic diagonal T: returned as (derived, expected) pairs."""
