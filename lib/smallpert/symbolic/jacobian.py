@@ -73,6 +73,7 @@ def symbolic_residual(eta: int = -2) -> sp.Matrix:
     return _model(eta)[0]
 
 
+@cached
 def symbolic_actions(eta: int = -2) -> sp.Matrix:
     """Aerodynamic + propulsive (X, Y, Z, L, M, N) of the model in body axes (6-vector)."""
     return _model(eta)[1]
