@@ -81,107 +81,6 @@ def state(root) -> dict:
     return json.loads((root / "book" / ".build-state.json").read_text())
 
 
-# --- one tree, reused kernels -------------------------------------------------------------
-# a: writes a table and an erratum through smallpert.book and creates unnamed
-# python-control systems; b: loads the module smallpert.used; c: prints the name of an
-# unnamed system; z: kills its kernel. One worker runs them in this order in one kernel.
-
-CHAPTERS = {
-    "a": chapter("from smallpert.book import Chapter\nch = Chapter('a')\n"
-                 "t = ch.table(['x', 'y'], [[1, 2.5]], 'tab')\n"
-                 "ch.erratum('(16.1)', '1', '2', 'a | typo')\nprint(2 + 2)",
-                 "import control\nsystems = [control.ss(-1, 1, 1, 0) for _ in range(3)]\nprint(systems[0].name)"),
-    "b": chapter("from smallpert import used\nprint('value', used.VALUE)"),
-    "c": chapter("import control\nprint('name', control.ss(-2, 1, 1, 0).name)"),
-    "z": chapter("print('before')", "import os\nos._exit(1)"),
-}
-
-
-@pytest.fixture(scope="module")
-def reused(tmp_path_factory):
-    root = new_tree(tmp_path_factory.mktemp("reused"), CHAPTERS, lib=True)
-    (root / "lib" / "smallpert" / "used.py").write_text("VALUE = 1\n")
-    (root / "lib" / "smallpert" / "unused.py").write_text("VALUE = 1\n")
-    code, out = build(root, "--jobs", "1")
-    (root / "chapters" / "z.md").unlink()
-    return root, code, out
-
-
-def test_dying_kernel_is_reported_like_a_failing_cell(reused):
-    root, code, out = reused
-    assert code == 1
-    assert "chapter z: cell 2 (id cell-002) failed; previous outputs kept." in out
-    assert "the kernel died" in out
-    assert "Traceback" not in out and "DeadKernelError" not in out
-    assert not (root / "book" / ".staging").exists()
-    assert not (root / "book" / "notebooks" / "z.ipynb").exists() and "z" not in state(root)
-    # the chapters before it were published
-    assert all(f"executed {n} in" in out for n in "abc")
-
-
-def test_outputs_kernel_reset_and_names(reused):
-    root, _, _ = reused
-    a = notebook(root, "a")
-    assert '"4\\n"' in a and (root / "book" / "tables" / "a" / "tab.csv").read_text() == "x,y\n1,2.5\n"
-    assert "build-probe" not in a and "build-reset" not in a  # the build's own cells are removed
-    assert '"execution"' not in a and '"cell-000"' in a  # no timings; stable ids
-    assert '"execution_count": 1' in notebook(root, "c")  # numbered as in a fresh kernel
-    # the errata of every chapter, collected by smallpert.book.write_errata
-    assert (root / "book" / "tables" / "errata.csv").read_text() == (
-        "chapter,where,printed,computed,diagnosis\na,(16.1),1,2,a | typo\n")
-    assert "| a | (16.1) | 1 | 2 | a \\| typo |" in (root / "book" / "errata.md").read_text()
-    # python-control's generic names count from zero in every chapter, as in a fresh kernel
-    assert '"sys[0]\\n"' in notebook(root, "a") and '"name sys[0]\\n"' in notebook(root, "c")
-    # each chapter's recorded modules are exactly those it loaded, though one kernel ran all
-    libs = {n: sorted(f for f in e["inputs"] if f.startswith("lib/")) for n, e in state(root).items()}
-    assert "lib/smallpert/book.py" in libs["a"] and "lib/smallpert/used.py" not in libs["a"]
-    assert libs["b"] == ["lib/smallpert/__init__.py", "lib/smallpert/used.py"]  # not a's
-    assert libs["c"] == []
-    # nothing changed: nothing executes
-    code, out = build(root)
-    assert code == 0 and "every chapter is up to date" in out and "executing" not in out
-
-
-def test_module_edits_reexecute_exactly_their_chapters(reused):
-    root, _, _ = reused
-    lib = root / "lib" / "smallpert"
-    init = (lib / "__init__.py").read_text()
-    (lib / "__init__.py").write_text(init + "# edited\n")
-    code, out = build(root, "--list")
-    assert code == 0 and sorted(out.split()) == sorted(
-        "a: changed: lib/smallpert/__init__.py b: changed: lib/smallpert/__init__.py".split())
-    (lib / "__init__.py").write_text(init)  # the same content again: up to date again
-    (lib / "unused.py").write_text("VALUE = 2\n")
-    code, out = build(root, "--list")
-    assert code == 0 and out == ""
-    code, out = build(root)
-    assert code == 0 and "every chapter is up to date" in out
-    (lib / "used.py").write_text("VALUE = 2\n")
-    code, out = build(root, "--list")
-    assert out == "b: changed: lib/smallpert/used.py\n"
-    code, out = build(root, "--fresh-kernels")
-    assert code == 0 and "executing 1 chapter(s), 1 at a time: b\n" in out
-    assert '"value 2\\n"' in notebook(root, "b")
-
-
-def test_edited_chapter_and_failing_cell(reused):
-    root, _, _ = reused
-    (root / "chapters" / "a.md").write_text(chapter("print(3 + 3)"))
-    code, out = build(root, "--list")
-    assert out == "a: changed: chapters/a.md\n"
-    code, out = build(root, "--fresh-kernels")
-    assert code == 0 and '"6\\n"' in notebook(root, "a")
-    assert not (root / "book" / "tables" / "a").exists()  # tables of the old version are gone
-    assert (root / "book" / "tables" / "errata.csv").read_text() == "chapter,where,printed,computed,diagnosis\n"
-    good = notebook(root, "a")
-    # a failing cell: non-zero exit, chapter and cell named, previous outputs kept
-    (root / "chapters" / "a.md").write_text(chapter("print(1)", "raise ValueError('boom')"))
-    code, out = build(root, "--fresh-kernels")
-    assert code == 1
-    assert "chapter a: cell 2 (id cell-002) failed; previous outputs kept." in out and "ValueError: boom" in out
-    assert notebook(root, "a") == good and not (root / "book" / ".staging").exists()
-
-
 # --- kills while publishing -----------------------------------------------------------------
 
 def versioned(v: str) -> str:
@@ -292,3 +191,118 @@ def test_lock_then_ctrl_c(tmp_path):
                 proc.kill()
                 proc.communicate()
     assert build(root, "--list")[1] == "p: changed: chapters/p.md\n"
+
+
+# --- one tree, reused kernels (its first build runs in the background from the start) ---
+# a: writes a table and an erratum through smallpert.book and creates unnamed
+# python-control systems; b: loads the module smallpert.used; c: prints the name of an
+# unnamed system; z: kills its kernel. One worker runs them in this order in one kernel.
+
+CHAPTERS = {
+    "a": chapter("from smallpert.book import Chapter\nch = Chapter('a')\n"
+                 "t = ch.table(['x', 'y'], [[1, 2.5]], 'tab')\n"
+                 "ch.erratum('(16.1)', '1', '2', 'a | typo')\nprint(2 + 2)",
+                 "import control\nsystems = [control.ss(-1, 1, 1, 0) for _ in range(3)]\nprint(systems[0].name)"),
+    "b": chapter("from smallpert import used\nprint('value', used.VALUE)"),
+    "c": chapter("import control\nprint('name', control.ss(-2, 1, 1, 0).name)"),
+    "z": chapter("print('before')", "import os\nos._exit(1)"),
+}
+
+
+@pytest.fixture(scope="module", autouse=True)
+def reused_build(tmp_path_factory):
+    """The reused tree's first build, started with the module: it runs while the fault tests
+    above run in trees of their own (builds in different trees are independent processes),
+    and the tests below take its result. Waiting for it in turn would be the module's
+    longest wait."""
+    root = new_tree(tmp_path_factory.mktemp("reused"), CHAPTERS, lib=True)
+    (root / "lib" / "smallpert" / "used.py").write_text("VALUE = 1\n")
+    (root / "lib" / "smallpert" / "unused.py").write_text("VALUE = 1\n")
+    proc = subprocess.Popen(command(root, "--jobs", "1"), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    yield root, proc
+    if proc.poll() is None:  # the module ended (deselected tests) before the build did
+        proc.kill()
+    proc.communicate()
+
+
+@pytest.fixture(scope="module")
+def reused(reused_build):
+    root, proc = reused_build
+    out, err = proc.communicate(timeout=300)
+    (root / "chapters" / "z.md").unlink()
+    return root, proc.returncode, out + err
+
+
+def test_dying_kernel_is_reported_like_a_failing_cell(reused):
+    root, code, out = reused
+    assert code == 1
+    assert "chapter z: cell 2 (id cell-002) failed; previous outputs kept." in out
+    assert "the kernel died" in out
+    assert "Traceback" not in out and "DeadKernelError" not in out
+    assert not (root / "book" / ".staging").exists()
+    assert not (root / "book" / "notebooks" / "z.ipynb").exists() and "z" not in state(root)
+    # the chapters before it were published
+    assert all(f"executed {n} in" in out for n in "abc")
+
+
+def test_outputs_kernel_reset_and_names(reused):
+    root, _, _ = reused
+    a = notebook(root, "a")
+    assert '"4\\n"' in a and (root / "book" / "tables" / "a" / "tab.csv").read_text() == "x,y\n1,2.5\n"
+    assert "build-probe" not in a and "build-reset" not in a  # the build's own cells are removed
+    assert '"execution"' not in a and '"cell-000"' in a  # no timings; stable ids
+    assert '"execution_count": 1' in notebook(root, "c")  # numbered as in a fresh kernel
+    # the errata of every chapter, collected by smallpert.book.write_errata
+    assert (root / "book" / "tables" / "errata.csv").read_text() == (
+        "chapter,where,printed,computed,diagnosis\na,(16.1),1,2,a | typo\n")
+    assert "| a | (16.1) | 1 | 2 | a \\| typo |" in (root / "book" / "errata.md").read_text()
+    # python-control's generic names count from zero in every chapter, as in a fresh kernel
+    assert '"sys[0]\\n"' in notebook(root, "a") and '"name sys[0]\\n"' in notebook(root, "c")
+    # each chapter's recorded modules are exactly those it loaded, though one kernel ran all
+    libs = {n: sorted(f for f in e["inputs"] if f.startswith("lib/")) for n, e in state(root).items()}
+    assert "lib/smallpert/book.py" in libs["a"] and "lib/smallpert/used.py" not in libs["a"]
+    assert libs["b"] == ["lib/smallpert/__init__.py", "lib/smallpert/used.py"]  # not a's
+    assert libs["c"] == []
+    # nothing changed: nothing executes
+    code, out = build(root)
+    assert code == 0 and "every chapter is up to date" in out and "executing" not in out
+
+
+def test_module_edits_reexecute_exactly_their_chapters(reused):
+    root, _, _ = reused
+    lib = root / "lib" / "smallpert"
+    init = (lib / "__init__.py").read_text()
+    (lib / "__init__.py").write_text(init + "# edited\n")
+    code, out = build(root, "--list")
+    assert code == 0 and sorted(out.split()) == sorted(
+        "a: changed: lib/smallpert/__init__.py b: changed: lib/smallpert/__init__.py".split())
+    (lib / "__init__.py").write_text(init)  # the same content again: up to date again
+    (lib / "unused.py").write_text("VALUE = 2\n")
+    code, out = build(root, "--list")
+    assert code == 0 and out == ""
+    code, out = build(root)
+    assert code == 0 and "every chapter is up to date" in out
+    (lib / "used.py").write_text("VALUE = 2\n")
+    code, out = build(root, "--list")
+    assert out == "b: changed: lib/smallpert/used.py\n"
+    code, out = build(root, "--fresh-kernels")
+    assert code == 0 and "executing 1 chapter(s), 1 at a time: b\n" in out
+    assert '"value 2\\n"' in notebook(root, "b")
+
+
+def test_edited_chapter_and_failing_cell(reused):
+    root, _, _ = reused
+    (root / "chapters" / "a.md").write_text(chapter("print(3 + 3)"))
+    code, out = build(root, "--list")
+    assert out == "a: changed: chapters/a.md\n"
+    code, out = build(root, "--fresh-kernels")
+    assert code == 0 and '"6\\n"' in notebook(root, "a")
+    assert not (root / "book" / "tables" / "a").exists()  # tables of the old version are gone
+    assert (root / "book" / "tables" / "errata.csv").read_text() == "chapter,where,printed,computed,diagnosis\n"
+    good = notebook(root, "a")
+    # a failing cell: non-zero exit, chapter and cell named, previous outputs kept
+    (root / "chapters" / "a.md").write_text(chapter("print(1)", "raise ValueError('boom')"))
+    code, out = build(root, "--fresh-kernels")
+    assert code == 1
+    assert "chapter a: cell 2 (id cell-002) failed; previous outputs kept." in out and "ValueError: boom" in out
+    assert notebook(root, "a") == good and not (root / "book" / ".staging").exists()
