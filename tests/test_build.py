@@ -13,6 +13,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -153,7 +154,35 @@ def alive(pid: int) -> bool:
         return False
 
 
-def test_lock_then_ctrl_c(tmp_path):
+@pytest.fixture(scope="module", autouse=True)
+def lock_scenario(tmp_path_factory):
+    """The scenario of test_lock_then_ctrl_c, run in a thread from the module's start: its two
+    builds spend most of their time waiting for each other, and meanwhile the other tests
+    run their builds in trees of their own. An assertion that fails in the thread is raised
+    again by the test."""
+    outcome, folder = {}, tmp_path_factory.mktemp("lock")  # here: mktemp is not thread-safe
+
+    def run():
+        try:
+            lock_then_ctrl_c(folder)
+        except BaseException as exc:  # handed to the test, which raises it
+            outcome["error"] = exc
+
+    thread = threading.Thread(target=run, name="lock-scenario", daemon=True)
+    thread.start()
+    yield thread, outcome
+    thread.join(timeout=300)
+
+
+def test_lock_then_ctrl_c(lock_scenario):
+    thread, outcome = lock_scenario
+    thread.join(timeout=300)
+    assert not thread.is_alive(), "the lock scenario did not finish in 300 s"
+    if "error" in outcome:
+        raise outcome["error"]
+
+
+def lock_then_ctrl_c(tmp_path):
     """A second build waits for the first, then decides afresh what is stale: not what the
     first just built, but the chapter edited while the first executed it (inputs are hashed
     before). Ctrl-C then stops it with one line, and its kernel with it."""
