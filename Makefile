@@ -74,14 +74,15 @@ test: test-suite test-grading test-browser
 # first (`--no-loadscope-reorder` keeps that order). nbval re-executes the committed
 # notebooks and compares every output, on one warmed kernel per worker that is reset to a
 # fresh kernel's state before each notebook (tests/nbval_kernels.py; NBVAL_KERNELS=fresh for
-# nbval's own fresh kernels); the chapters' files go to a scratch folder meanwhile.
+# nbval's own fresh kernels); the chapters' files go to a scratch folder, removed afterwards.
 # Hypothesis runs one derandomized profile (tests/conftest.py), CI or not.
 RUFF ?= $(VENV)/bin/ruff
 NBVAL_KERNELS ?= warm
 
 test-suite: $(ENV_STAMP)
 	$(RUFF) check --quiet --output-format concise --select F,B lib tools tests
-	SMALLPERT_BOOK_DIR=$$(mktemp -d) SMALLPERT_NBVAL_KERNELS=$(NBVAL_KERNELS) $(PY) -m pytest -q \
+	scratch=$$(mktemp -d) && trap 'rm -rf "$$scratch"' EXIT && \
+	SMALLPERT_BOOK_DIR=$$scratch SMALLPERT_NBVAL_KERNELS=$(NBVAL_KERNELS) $(PY) -m pytest -q \
 	  -p no:cacheprovider -p tests.nbval_kernels -n 2 --dist loadfile --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval-sanitize.cfg \
 	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py \
 	  --ignore=tests/test_pdf.py tests book/notebooks

@@ -69,7 +69,8 @@ if not nbval.kernel.logger.isEnabledFor(logging.DEBUG):
     nbval.kernel.pformat = lambda msg: "(message)"
 # nbval's kernels inherit this environment: make it the build's kernel environment, with
 # the chapters' files going to a scratch folder unless one is given
-os.environ.update(kernel_env(ROOT, os.environ.get("SMALLPERT_BOOK_DIR") or tempfile.mkdtemp(prefix="nbval-book-")))
+_SCRATCH = None if os.environ.get("SMALLPERT_BOOK_DIR") else tempfile.TemporaryDirectory(prefix="nbval-book-")
+os.environ.update(kernel_env(ROOT, os.environ.get("SMALLPERT_BOOK_DIR") or _SCRATCH.name))
 if os.environ.get("SMALLPERT_NBVAL_KERNELS", "warm") != "fresh":
     nbval.plugin.RunningKernel = WarmKernel
     nbval.plugin.IPyNbFile.teardown = _teardown
