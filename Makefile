@@ -21,7 +21,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # imports (pytest's plugin packages included): about 1.3 s a process, on every run.
 unexport PYTHONDONTWRITEBYTECODE
 
-.PHONY: all book rebuild test test-suite test-grading test-browser test-pdf test-explore unit lab clean bench env html pdf help
+.PHONY: all book FORCE rebuild test test-suite test-grading test-browser test-pdf test-explore unit lab clean bench env html pdf help
 
 all: book
 
@@ -54,11 +54,24 @@ $(ENV_STAMP): environment.txt lib/pyproject.toml
 	@touch $@
 
 # One Python process executes every stale chapter. tools/build.py decides which, by content
-# hashes of what each chapter really loaded and of what it published, so it runs on every
-# `make` (a no-op costs a fraction of a second): a deleted or damaged output, or one left
-# half-published by a killed build, is noticed and repaired even when no input changed.
-book: $(ENV_STAMP)
-	$(PY) tools/build.py
+# hashes of what each chapter really loaded and of what it published. When make reads this
+# file for `make` or `make book`, `tools/build.py --list` (a tenth of a second) says whether
+# anything is stale: a changed input, a deleted or damaged output, a book-wide file (table of
+# contents, errata) out of date, a journal left by a killed build. Only then is the stamp
+# forced and the build run, so `make -q` answers truthfully and a no-op `make` runs nothing.
+ifneq ($(filter all book,$(or $(MAKECMDGOALS),all)),)
+BOOK_STALE := $(shell if [ -x $(PY) ] && [ -f $(ENV_STAMP) ]; then $(PY) tools/build.py --list 2>&1 || echo failed; \
+                      else echo no environment; fi)
+endif
+BOOK_STAMP := book/.stamp
+
+book: $(BOOK_STAMP)
+
+$(BOOK_STAMP): $(ENV_STAMP) $(if $(BOOK_STALE),FORCE)
+	$(PY) tools/build.py $(BUILD_ARGS)
+	@touch $@
+
+FORCE:
 
 rebuild: $(ENV_STAMP)
 	$(PY) tools/build.py --all $(BUILD_ARGS)

@@ -109,7 +109,7 @@ def test_kill_while_publishing_is_repaired_by_the_next_build(tmp_path):
     code, _ = build(root, "--fresh-kernels", fault="staged")
     assert code == -signal.SIGKILL and staging.is_dir() and not (staging / "k" / "COMMIT.json").exists()
     assert published(root) == ("v1", "v1", "v1")
-    assert build(root, "--list")[1] == "k: changed: chapters/k.md\n"
+    assert build(root, "--list")[1] == "k: changed: chapters/k.md\nbook: book/.staging left by an interrupted build\n"
     # killed half-way through publishing (figures and tables moved, notebook not): the
     # next build completes the publishing without executing anything
     code, _ = build(root, "--fresh-kernels", fault="tables")
@@ -124,15 +124,38 @@ def test_kill_while_publishing_is_repaired_by_the_next_build(tmp_path):
     assert out == "k: published outputs differ from the recorded ones\n"
 
 
-def test_make_runs_the_build_every_time_and_git_ignores_staging(tmp_path):
-    # a tree where everything make could know of is up to date, stamps included
-    shutil.copy(ROOT / "Makefile", tmp_path)
-    for f in ("environment.txt", "lib/pyproject.toml", ".venv/.installed", "book/.stamp"):
-        (tmp_path / f).parent.mkdir(parents=True, exist_ok=True)
-        (tmp_path / f).touch()
-        time.sleep(0.01)
-    res = subprocess.run(["make", "-n", "-s", "book"], cwd=tmp_path, capture_output=True, text=True)
-    assert ".venv/bin/python tools/build.py" in res.stdout, res.stdout + res.stderr
+def test_make_asks_the_build_what_is_stale(tmp_path):
+    """`make -q` and `make` ask `tools/build.py --list`, not file times: out of date before the
+    first build, up to date after it and after a touch that changes no content, out of date
+    again when a published output is deleted, which `make` then repairs."""
+    root = new_tree(tmp_path, {"k": versioned("v1")})
+    shutil.copy(ROOT / "Makefile", root)
+    (root / "lib").mkdir()
+    (root / "lib" / "pyproject.toml").touch()
+    python = root / ".venv" / "bin" / "python"  # this test's interpreter, as the tree's venv
+    python.parent.mkdir(parents=True)
+    python.write_text(f'#!/bin/sh\nexec {sys.executable} "$@"\n')
+    python.chmod(0o755)
+    (root / ".venv" / ".installed").touch()
+    for f, age in (("environment.txt", 20), ("lib/pyproject.toml", 20), (".venv/.installed", 10)):
+        os.utime(root / f, (time.time() - age, time.time() - age))
+
+    def make(*args):
+        res = subprocess.run(["make", "-s", *args, "BUILD_ARGS=--fresh-kernels"], cwd=root, capture_output=True,
+                             text=True, timeout=300)
+        return res.returncode, res.stdout + res.stderr
+
+    assert make("-q")[0] == 1
+    code, out = make()
+    assert code == 0 and "executed k" in out, out
+    assert make("-q")[0] == 0
+    os.utime(root / "chapters" / "k.md")  # newer, same content
+    assert make("-q")[0] == 0 and "executed" not in make()[1]
+    (root / "book" / "figures" / "k" / "out.txt").unlink()
+    assert make("-q")[0] == 1
+    code, out = make()
+    assert code == 0 and "executed k" in out and (root / "book" / "figures" / "k" / "out.txt").read_text() == "v1"
+    assert make("-q")[0] == 0
     assert subprocess.run(["git", "check-ignore", "-q", "book/.staging/x/y.svg"], cwd=ROOT).returncode == 0
 
 
