@@ -36,12 +36,20 @@ class WarmKernel(RunningKernel):
 
     def __init__(self, kernel_name, cwd=None, startup_timeout=STARTUP_TIMEOUT):
         kept, WarmKernel.idle = WarmKernel.idle, None
-        if kept is not None and kept.is_alive():
+        reuse = kept is not None and kept.is_alive()
+        if reuse:
             self.km, self.kc = kept.km, kept.kc
         else:
+            if kept is not None:  # died between notebooks
+                kept.stop()
             super().__init__(kernel_name, cwd=cwd, startup_timeout=startup_timeout)
-            self.run_setup(WARMUP, "warm-up")
-        self.run_setup(reset_code(cwd, os.environ["SMALLPERT_BOOK_DIR"]), "reset")
+        try:
+            if not reuse:
+                self.run_setup(WARMUP, "warm-up")
+            self.run_setup(reset_code(cwd, os.environ["SMALLPERT_BOOK_DIR"]), "reset")
+        except BaseException:  # nbval never sees this kernel, so nbval's teardown cannot stop it
+            self.stop()
+            raise
 
     def run_setup(self, code: str, what: str) -> None:
         """Run one of the build's own cells; its messages never reach nbval's comparisons."""
@@ -64,9 +72,10 @@ def _teardown(self):
 
 _nbval_teardown = nbval.plugin.IPyNbFile.teardown
 # nbval pretty-prints every kernel message for a debug log line, logged or not: about 1.5 s
-# over the book's notebooks (their explorables are megabytes of HTML). Only when the log is off.
-if not nbval.kernel.logger.isEnabledFor(logging.DEBUG):
-    nbval.kernel.pformat = lambda msg: "(message)"
+# over the book's notebooks (their explorables are megabytes of HTML). Only while the log is
+# off, decided at each message (pytest sets log levels after plugins are imported).
+_pformat = nbval.kernel.pformat
+nbval.kernel.pformat = lambda msg: _pformat(msg) if nbval.kernel.logger.isEnabledFor(logging.DEBUG) else "(message)"
 # nbval's kernels inherit this environment: make it the build's kernel environment, with
 # the chapters' files going to a scratch folder unless one is given
 _SCRATCH = None if os.environ.get("SMALLPERT_BOOK_DIR") else tempfile.TemporaryDirectory(prefix="nbval-book-")

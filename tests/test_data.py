@@ -214,3 +214,18 @@ def test_a_file_is_parsed_once_per_content(tmp_path):
     second = load_aircraft(path)
     assert second is not first
     assert second.condition("1").m == pytest.approx(first.condition("1").m * 2851 / float(weight.group(1)))
+
+
+def test_the_parse_cache_knows_where_the_data_folder_is(tmp_path, monkeypatch):
+    """A file without [provenance] is accepted outside the data folder and refused inside it:
+    the same content must not come back from the cache once the folder has moved onto it."""
+    from smallpert.paths import data_dir
+
+    text = (data_dir() / "aircraft" / "navion.toml").read_text(encoding="utf-8")
+    path = tmp_path / "aircraft" / "plain.toml"
+    path.parent.mkdir()
+    path.write_text(text[:text.index("\n[provenance]\n")], encoding="utf-8")
+    assert load_aircraft(path).name
+    monkeypatch.setenv("SMALLPERT_DATA", str(tmp_path))
+    with pytest.raises(DataError, match="provenance"):
+        load_aircraft(path)

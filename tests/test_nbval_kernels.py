@@ -2,6 +2,7 @@
 in turn, and each notebook still finds a fresh kernel's state."""
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -31,7 +32,8 @@ def test_one_kernel_per_worker_reset_between_notebooks(tmp_path):
     res = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-p", "tests.nbval_kernels",
                           "--nbval", "--nbval-current-env", "--rootdir", str(tmp_path),
                           str(tmp_path / "a.ipynb"), str(tmp_path / "b.ipynb")],
-                         cwd=ROOT, capture_output=True, text=True, timeout=300)
+                         cwd=ROOT, capture_output=True, text=True, timeout=300,
+                         env=dict(os.environ, SMALLPERT_NBVAL_KERNELS="warm"))  # whatever mode the suite runs in
     assert res.returncode == 0, res.stdout + res.stderr
     (pid_a, cwd_a), (pid_b, cwd_b) = [json.loads(line) for line in pids.read_text().splitlines()]
     assert pid_a == pid_b  # the same kernel ran both notebooks

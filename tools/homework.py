@@ -32,7 +32,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from kernel_state import number_like_a_fresh_kernel
+from kernel_state import kernel_env, number_like_a_fresh_kernel
 
 ROOT = Path(__file__).resolve().parents[1]
 MASTERS = ROOT / "chapters" / "homework"
@@ -152,9 +152,7 @@ def release(masters: dict, work: Path) -> dict:
 def execute(ex: str, nb) -> None:
     from nbclient import NotebookClient
 
-    env = dict(os.environ, PYTHONHASHSEED="0", OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1",
-               MPLBACKEND="module://matplotlib_inline.backend_inline", SOURCE_DATE_EPOCH="0",
-               MATPLOTLIBRC=str(ROOT / "matplotlibrc"))
+    env = dict(kernel_env(ROOT), MPLBACKEND="module://matplotlib_inline.backend_inline")
     client = NotebookClient(nb, timeout=TIMEOUT, kernel_name="python3", record_timing=False, allow_errors=False,
                             resources={"metadata": {"path": str(MASTERS)}}, coalesce_streams=True,
                             extra_arguments=["--IPKernelApp.log_level=ERROR",

@@ -28,13 +28,14 @@ from pathlib import Path
 __all__ = ["WARMUP", "kernel_env", "reset_code", "number_like_a_fresh_kernel"]
 
 
-def kernel_env(root: Path, book_dir) -> dict:
-    """The environment of a chapter's kernel: outputs to ``book_dir``, the project's
-    matplotlibrc, fixed hash seed and dates, single-threaded BLAS (the same floating-point
-    reductions on every run), and the tree's own library first on the path."""
+def kernel_env(root: Path, book_dir=None) -> dict:
+    """The environment of a chapter's kernel: outputs to ``book_dir`` (if given), the
+    project's matplotlibrc, fixed hash seed and dates, single-threaded BLAS (the same
+    floating-point reductions on every run), and the tree's own library first on the path."""
     env = dict(os.environ)
+    if book_dir is not None:
+        env["SMALLPERT_BOOK_DIR"] = str(book_dir)
     env.update({
-        "SMALLPERT_BOOK_DIR": str(book_dir),
         "MATPLOTLIBRC": str(root / "matplotlibrc"),
         "SOURCE_DATE_EPOCH": "0",
         "PYTHONHASHSEED": "0",

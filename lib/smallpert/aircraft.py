@@ -225,7 +225,7 @@ def _condition_sort_key(cid: str):
 # quantity through pint, every field validated) takes milliseconds a file, and chapters and
 # tests load the same few files hundreds of times; an Aircraft is immutable (frozen
 # dataclasses, read-only mappings), so one parse serves every later load of the same content.
-_PARSED: dict[str, tuple[str, "Aircraft"]] = {}
+_PARSED: dict[tuple[str, str], tuple[str, "Aircraft"]] = {}
 
 
 def load_aircraft(name_or_path) -> Aircraft:
@@ -234,11 +234,12 @@ def load_aircraft(name_or_path) -> Aircraft:
     file = str(path)
     raw = read_toml(path, what="aircraft")
     content = repr(raw)
-    hit = _PARSED.get(file)
+    key = (file, str(data_dir()))  # a provenance table is required under the data folder only
+    hit = _PARSED.get(key)
     if hit is not None and hit[0] == content:
         return hit[1]
     aircraft = _parse_aircraft(raw, path)
-    _PARSED[file] = (content, aircraft)
+    _PARSED[key] = (content, aircraft)
     return aircraft
 
 
