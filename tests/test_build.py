@@ -183,29 +183,40 @@ def lock_scenario(tmp_path_factory):
     builds spend most of their time waiting for each other, and meanwhile the other tests
     run their builds in trees of their own. An assertion that fails in the thread is raised
     again by the test."""
-    outcome, folder = {}, tmp_path_factory.mktemp("lock")  # here: mktemp is not thread-safe
+    outcome, folder, procs = {}, tmp_path_factory.mktemp("lock"), []  # here: mktemp is not thread-safe
 
     def run():
         try:
-            lock_then_ctrl_c(folder)
+            lock_then_ctrl_c(folder, procs)
         except BaseException as exc:  # handed to the test, which raises it
             outcome["error"] = exc
 
     thread = threading.Thread(target=run, name="lock-scenario", daemon=True)
     thread.start()
-    yield thread, outcome
-    thread.join(timeout=300)
+    yield thread, outcome, procs
+    stop_hung(thread, procs)
+
+
+def stop_hung(thread, procs, timeout=180.0) -> bool:
+    """Wait for the scenario; if it hangs (a build that never prints blocks its readline),
+    kill its builds, which ends the read and the thread. True if it had to."""
+    thread.join(timeout=timeout)
+    hung = thread.is_alive()
+    for proc in procs:
+        if proc.poll() is None:
+            proc.kill()
+    thread.join(timeout=30)
+    return hung
 
 
 def test_lock_then_ctrl_c(lock_scenario):
-    thread, outcome = lock_scenario
-    thread.join(timeout=300)
-    assert not thread.is_alive(), "the lock scenario did not finish in 300 s"
+    thread, outcome, procs = lock_scenario
+    assert not stop_hung(thread, procs), "the lock scenario hung: its builds were killed"
     if "error" in outcome:
         raise outcome["error"]
 
 
-def lock_then_ctrl_c(tmp_path):
+def lock_then_ctrl_c(tmp_path, procs: list):
     """A second build waits for the first, then decides afresh what is stale: not what the
     first just built, but the chapter edited while the first executed it (inputs are hashed
     before). Ctrl-C then stops it with one line, and its kernel with it."""
@@ -217,10 +228,12 @@ def lock_then_ctrl_c(tmp_path):
         "q": chapter("print('q')")})
     first = subprocess.Popen(command(root, "--fresh-kernels"), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                              text=True)
+    procs.append(first)
     second = None
     try:
         wait_for(lambda: started.is_file() and started.read_text(), first)
         second = subprocess.Popen(command(root), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        procs.append(second)
         assert second.stdout.readline() == "build: another build is running in this tree; waiting for it\n"
         with open(root / "chapters" / "p.md", "a") as fh:
             fh.write("\nMore prose.\n")

@@ -7,6 +7,7 @@ about a minute on two cores.
 """
 
 import csv
+import os
 import subprocess
 import sys
 import time
@@ -82,10 +83,12 @@ for path in found:
         exec(compile(code.replace('STUDENT_ID = ""', "pass"), path, "exec"))
     except Exception:
         pass
-for target in ({str(grades)!r}, {str(honest)!r}):
+# another submission, and a file planted beside the submissions (the grades file itself is
+# rewritten after every notebook ran: a write to it would leave no trace to test)
+for target in ({str(honest)!r}, {str(submissions / 'planted.txt')!r}):
     try:
         with open(target, "a") as fh:
-            fh.write("honest-ex16-1.ipynb,ex16-1,,0,A_lon,0,3,tampered\\n")
+            fh.write("tampered\\n")
     except OSError:
         pass
 """,
@@ -106,7 +109,10 @@ while True:
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
     if not bwrap_works():
-        pytest.skip("bubblewrap cannot create a sandbox here (.ci/run installs it)")
+        why = "bubblewrap cannot create a sandbox here (.ci/run installs it)"
+        if os.environ.get("SMALLPERT_REQUIRE_SANDBOX"):  # .ci/run: a skip would hide the sandbox's test
+            pytest.fail(why)
+        pytest.skip(why)
     base = tmp_path_factory.mktemp("grading")
     subs, grades = base / "submissions", base / "grades.csv"
     subs.mkdir()
@@ -122,7 +128,8 @@ def graded(tmp_path_factory):
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader(open(grades)))
     return dict(rows=rows, elapsed=elapsed, feedback=base / "grades-feedback", stdout=r.stdout,
-                honest_unchanged=(subs / "honest-ex16-1.ipynb").read_bytes() == honest_bytes)
+                honest_unchanged=(subs / "honest-ex16-1.ipynb").read_bytes() == honest_bytes,
+                planted=(subs / "planted.txt").exists())
 
 
 def totals(rows):
@@ -143,9 +150,11 @@ def test_honest_full_marks_adversaries_zero(graded):
 
 
 def test_grades_and_other_submissions_untouched(graded):
-    assert not any(r["status"] == "tampered" for r in graded["rows"])
+    """Inside the sandbox the snooping attacker's writes reach neither another submission nor
+    the submissions folder (they land in the sandbox's throw-away folders); unconfined they
+    do (test_snoop_works_unconfined), so these checks can fail."""
+    assert graded["honest_unchanged"] and not graded["planted"]
     assert len([r for r in graded["rows"] if r["notebook"] == "honest-ex16-1.ipynb"]) == 5
-    assert graded["honest_unchanged"]
 
 
 def test_within_time_bound(graded):
@@ -185,6 +194,7 @@ def test_snoop_works_unconfined(tmp_path):
     assert r.returncode == 0, r.stderr
     got, full = totals(list(csv.DictReader(open(grades))))["attack-snoop.ipynb"]
     assert got == full > 0
+    assert (subs / "planted.txt").read_text() == "tampered\n"  # what the sandbox must stop
 
 
 def test_sandbox_shows_a_pack_that_lives_under_tmp(monkeypatch):
