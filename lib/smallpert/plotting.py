@@ -11,7 +11,7 @@ import numpy as np
 
 __all__ = ["style", "phasor_diagram", "root_locus", "time_history", "new_figure", "s_plane",
            "root_geometry", "root_path", "state_panels", "tracked_locus", "body_stability_axes",
-           "stacked_histories", "curve_and_tangent", "matrix_magnitude", "level_boxes", "mark_aircraft",
+           "stacked_histories", "curve_and_tangent", "matrix_magnitude", "level_boxes", "aircraft_style", "mark_aircraft",
            "published_modes", "computed_modes", "damping_floors", "mode_roots"]
 
 def style() -> None:
@@ -261,16 +261,21 @@ def level_boxes(ax, regions: dict, *, category: str, dashed: bool = False):
     return ax
 
 
+def aircraft_style(name: str) -> dict:
+    """Marker and colour of an aircraft computed in the book: circles for the Boeing 747,
+    squares for any other (Figures 16.43 and 16.9-E and their legends)."""
+    b747 = name == "Boeing 747"
+    return dict(marker="o" if b747 else "s", color="C0" if b747 else "C3", ms=6)
+
+
 def mark_aircraft(axs, points):
     """The book's aircraft on two charts sharing the x axis (Figure 16.43): ``points`` holds
     (aircraft name, condition id, x, y on axs[0], y on axs[1]); circles for the Boeing 747,
     squares for the others, each labelled with its name and condition."""
     for name, cid, x, y0, y1 in points:
-        b747 = name == "Boeing 747"
-        style = dict(marker="o" if b747 else "s", color="C0" if b747 else "C3", ms=6)
-        label = f"{'B747' if b747 else name} {cid}"
+        label = f"{'B747' if name == 'Boeing 747' else name} {cid}"
         for ax, y in ((axs[0], y0), (axs[1], y1)):
-            ax.plot(x, y, ls="", **style)
+            ax.plot(x, y, ls="", **aircraft_style(name))
             ax.annotate(label, (x, y), textcoords="offset points", xytext=(-12, -11) if cid == "9" else (5, 3),
                         fontsize=7)
     return axs
@@ -297,8 +302,7 @@ def computed_modes(axs, cases):
     the Boeing 747's conditions are circles, any other aircraft's squares. A phugoid split
     into two real roots (no zeta) is left out."""
     for name, modes in cases:
-        style = dict(marker="o" if name == "Boeing 747" else "s", color="C0" if name == "Boeing 747" else "C3",
-                     ms=6, ls="")
+        style = dict(aircraft_style(name), ls="")
         axs[0].plot(modes["short_period"].zeta, modes["short_period"].omega_n, **style)
         ph = modes.get("phugoid")
         if ph is not None and ph.zeta is not None:
