@@ -37,7 +37,7 @@ def printed_b747():
 # subprocesses, every notebook runs in its own kernel, the symbolic and nonlinear-model tests
 # derive and lambdify sympy models. The rest are short.
 _LONG = ("test_build.py", "*.ipynb")
-_MEDIUM = ("test_nonlinear.py", "test_symbolic_*.py", "test_flying_qualities.py", "test_nbval_kernels.py")
+_MEDIUM = ("test_nonlinear.py", "test_symbolic_*.py", "test_flying_qualities.py")
 
 
 def _cost_rank(item) -> int:

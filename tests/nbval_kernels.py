@@ -60,12 +60,21 @@ class WarmKernel(RunningKernel):
             raise RuntimeError(f"the kernel's {what} cell failed: {content.get('ename')}: {content.get('evalue')}")
 
 
+def release(kernel: WarmKernel) -> None:
+    """A notebook is done with ``kernel``: keep it for the next one, or stop it if it died."""
+    if kernel.is_alive():
+        WarmKernel.idle = kernel
+    else:
+        kernel.stop()
+
+
 def _teardown(self):
     """After a notebook: keep its kernel for the next one, unless a cell timed out or the
     kernel died (nbval's own teardown, which stops it, then runs)."""
     kernel = self.kernel
     if isinstance(kernel, WarmKernel) and kernel.is_alive() and not self.timed_out:
-        WarmKernel.idle, self.kernel = kernel, None
+        release(kernel)
+        self.kernel = None
     else:
         _nbval_teardown(self)
 
@@ -80,7 +89,8 @@ nbval.kernel.pformat = lambda msg: _pformat(msg) if nbval.kernel.logger.isEnable
 # the chapters' files going to a scratch folder unless one is given
 _SCRATCH = None if os.environ.get("SMALLPERT_BOOK_DIR") else tempfile.TemporaryDirectory(prefix="nbval-book-")
 os.environ.update(kernel_env(ROOT, os.environ.get("SMALLPERT_BOOK_DIR") or _SCRATCH.name))
-if os.environ.get("SMALLPERT_NBVAL_KERNELS", "warm") != "fresh":
+MODE = "fresh" if os.environ.get("SMALLPERT_NBVAL_KERNELS") == "fresh" else "warm"
+if MODE == "warm":
     nbval.plugin.RunningKernel = WarmKernel
     nbval.plugin.IPyNbFile.teardown = _teardown
 

@@ -1,40 +1,65 @@
 """nbval's warm kernels (tests/nbval_kernels.py): one kernel serves a worker's notebooks
-in turn, and each notebook still finds a fresh kernel's state."""
+in turn, and each notebook still finds a fresh kernel's state.
 
-import json
-import os
-import subprocess
-import sys
-from pathlib import Path
+The test drives the plugin's own kernel class in this worker, as nbval does for two
+notebooks in a row: it takes the kernel the worker's notebooks left idle (or starts one,
+which the notebooks after it then reuse), so it costs a few cells, not a kernel start."""
 
-import nbformat
+import nbval.plugin
+import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def notebook(path: Path, *cells) -> None:
-    """A notebook of (source, printed text or None) cells, written with those outputs."""
-    nb = nbformat.v4.new_notebook()
-    for i, (source, text) in enumerate(cells):
-        cell = nbformat.v4.new_code_cell(source, id=f"c{i}", execution_count=i + 1)
-        if text is not None:
-            cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text=text)]
-        nb.cells.append(cell)
-    nbformat.write(nb, path)
+from tests import nbval_kernels
+from tests.nbval_kernels import WarmKernel
 
 
-def test_one_kernel_per_worker_reset_between_notebooks(tmp_path):
-    pids = tmp_path / "pids.jsonl"
-    record = f"import os, json\nn = open({str(pids)!r}, 'a').write(json.dumps([os.getpid(), os.getcwd()]) + '\\n')"
-    notebook(tmp_path / "a.ipynb", (record, None), ("leak = 1\nimport smallpert\nsmallpert.LEAK = 1", None))
-    notebook(tmp_path / "b.ipynb", (record, None),
-             ("import smallpert\nprint('leak' in globals(), hasattr(smallpert, 'LEAK'))", "False False\n"))
-    res = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-p", "tests.nbval_kernels",
-                          "--nbval", "--nbval-current-env", "--rootdir", str(tmp_path),
-                          str(tmp_path / "a.ipynb"), str(tmp_path / "b.ipynb")],
-                         cwd=ROOT, capture_output=True, text=True, timeout=300,
-                         env=dict(os.environ, SMALLPERT_NBVAL_KERNELS="warm"))  # whatever mode the suite runs in
-    assert res.returncode == 0, res.stdout + res.stderr
-    (pid_a, cwd_a), (pid_b, cwd_b) = [json.loads(line) for line in pids.read_text().splitlines()]
-    assert pid_a == pid_b  # the same kernel ran both notebooks
-    assert cwd_a == cwd_b == str(tmp_path)  # each in its own folder, as nbval's fresh kernels are
+def run(kernel, code: str) -> str:
+    """Execute ``code`` in ``kernel``; its printed text (an error fails the test)."""
+    printed = []
+
+    def hook(msg):
+        if msg["msg_type"] == "stream":
+            printed.append(msg["content"]["text"])
+
+    reply = kernel.kc.execute_interactive(code, timeout=60, output_hook=hook)
+    assert reply["content"]["status"] == "ok", reply["content"]
+    return "".join(printed)
+
+
+@pytest.fixture
+def plugin_kernels(request):
+    """Run without the plugin (``make unit``), the kernel these tests start is stopped after
+    them; with it, the plugin keeps it for the notebooks and stops it at the session's end."""
+    yield
+    if not request.config.pluginmanager.has_plugin("tests.nbval_kernels"):
+        nbval_kernels.pytest_sessionfinish(request.session)
+
+
+def test_one_kernel_reset_between_notebooks(tmp_path, plugin_kernels):
+    first, second = tmp_path / "a", tmp_path / "b"
+    first.mkdir(), second.mkdir()
+    a = WarmKernel("python3", cwd=str(first))
+    try:
+        pid_a, cwd_a = run(a, "import os\nprint(os.getpid(), os.getcwd())").split()
+        run(a, "leak = 1\nimport smallpert\nsmallpert.LEAK = 1\nimport numpy\nnumpy.set_printoptions(precision=2)")
+    finally:
+        nbval_kernels.release(a)  # what the plugin does after a notebook
+    assert WarmKernel.idle is a  # kept for the next notebook
+    b = WarmKernel("python3", cwd=str(second))
+    try:
+        assert WarmKernel.idle is None and b.km is a.km  # the next notebook took the same kernel
+        text = run(b, "import os, numpy, smallpert\nprint(os.getpid(), os.getcwd(), 'leak' in globals(), "
+                      "hasattr(smallpert, 'LEAK'), numpy.get_printoptions()['precision'])")
+    finally:
+        nbval_kernels.release(b)
+    pid_b, cwd_b, *fresh = text.split()
+    assert pid_a == pid_b  # one kernel ran both
+    assert (cwd_a, cwd_b) == (str(first), str(second))  # each in its own folder, as nbval's fresh kernels are
+    assert fresh == ["False", "False", "8"]  # no variable, no module attribute, no setting carried over
+
+
+def test_the_plugin_is_what_nbval_runs():
+    """In warm mode (the default, SMALLPERT_NBVAL_KERNELS unset or "warm") nbval starts the
+    plugin's kernel and keeps it after a notebook; in fresh mode nbval is left as it is."""
+    warm = nbval_kernels.MODE == "warm"
+    assert (nbval.plugin.RunningKernel is WarmKernel) == warm
+    assert (nbval.plugin.IPyNbFile.teardown is nbval_kernels._teardown) == warm
