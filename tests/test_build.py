@@ -98,47 +98,28 @@ def published(root) -> tuple:
     return book.joinpath("figures/k/out.txt").read_text(), book.joinpath("tables/k/out.txt").read_text(), *printed
 
 
-def test_kill_while_publishing_is_repaired_by_the_next_build(tmp_path):
-    root = new_tree(tmp_path, {"k": versioned("v1")})
-    assert build(root, "--fresh-kernels")[0] == 0
-    assert published(root) == ("v1", "v1", "v1")
-    staging = root / "book" / ".staging"
-    # killed after executing, before the commit record: the old outputs stay, and the
-    # chapter is still stale (the next build discards the staging folder)
-    (root / "chapters" / "k.md").write_text(versioned("v2"))
-    code, _ = build(root, "--fresh-kernels", fault="staged")
-    assert code == -signal.SIGKILL and staging.is_dir() and not (staging / "k" / "COMMIT.json").exists()
-    assert published(root) == ("v1", "v1", "v1")
-    assert build(root, "--list")[1] == "k: changed: chapters/k.md\nbook: book/.staging left by an interrupted build\n"
-    # killed half-way through publishing (figures and tables moved, notebook not): the
-    # next build completes the publishing without executing anything
-    code, _ = build(root, "--fresh-kernels", fault="tables")
-    assert code == -signal.SIGKILL and (staging / "k" / "COMMIT.json").is_file()
-    assert published(root) == ("v2", "v2", "v1")
-    code, out = build(root)
-    assert code == 0 and "completed publishing k" in out and "every chapter is up to date" in out
-    assert published(root) == ("v2", "v2", "v2") and not staging.exists()
-    # a damaged output makes its chapter stale, though no input changed
-    (root / "book" / "figures" / "k" / "out.txt").unlink()
-    code, out = build(root, "--list")
-    assert out == "k: published outputs differ from the recorded ones\n"
-
-
-def test_make_asks_the_build_what_is_stale(tmp_path):
-    """`make -q` and `make` ask `tools/build.py --list`, not file times: out of date before the
-    first build, up to date after it and after a touch that changes no content, out of date
-    again when a published output is deleted, which `make` then repairs."""
-    root = new_tree(tmp_path, {"k": versioned("v1")})
+def make_tree(root: Path) -> Path:
+    """A tree that ``make`` can build: this Makefile, and this test's interpreter as its
+    environment (already installed, so make never runs pip)."""
     shutil.copy(ROOT / "Makefile", root)
     (root / "lib").mkdir()
     (root / "lib" / "pyproject.toml").touch()
-    python = root / ".venv" / "bin" / "python"  # this test's interpreter, as the tree's venv
+    python = root / ".venv" / "bin" / "python"
     python.parent.mkdir(parents=True)
     python.write_text(f'#!/bin/sh\nexec {sys.executable} "$@"\n')
     python.chmod(0o755)
     (root / ".venv" / ".installed").touch()
     for f, age in (("environment.txt", 20), ("lib/pyproject.toml", 20), (".venv/.installed", 10)):
         os.utime(root / f, (time.time() - age, time.time() - age))
+    return root
+
+
+def test_make_asks_the_build_and_kills_while_publishing_are_repaired(tmp_path):
+    """`make -q` and `make` ask `tools/build.py --list`, not file times: out of date before the
+    first build, up to date after it and after a touch that changes no content, out of date
+    again when a published output is deleted, which `make` then repairs. Then the build is
+    killed while publishing, at two moments, and the next build repairs each."""
+    root = make_tree(new_tree(tmp_path, {"k": versioned("v1")}))
 
     def make(*args):
         res = subprocess.run(["make", "-s", *args, "BUILD_ARGS=--fresh-kernels"], cwd=root, capture_output=True,
@@ -148,15 +129,33 @@ def test_make_asks_the_build_what_is_stale(tmp_path):
     assert make("-q")[0] == 1
     code, out = make()
     assert code == 0 and "executed k" in out, out
-    assert make("-q")[0] == 0
+    assert published(root) == ("v1", "v1", "v1") and make("-q")[0] == 0
     os.utime(root / "chapters" / "k.md")  # newer, same content
     assert make("-q")[0] == 0 and "executed" not in make()[1]
+    # a damaged output makes its chapter stale, though no input changed
     (root / "book" / "figures" / "k" / "out.txt").unlink()
+    assert build(root, "--list")[1] == "k: published outputs differ from the recorded ones\n"
     assert make("-q")[0] == 1
     code, out = make()
-    assert code == 0 and "executed k" in out and (root / "book" / "figures" / "k" / "out.txt").read_text() == "v1"
+    assert code == 0 and "executed k" in out and published(root) == ("v1", "v1", "v1")
     assert make("-q")[0] == 0
     assert subprocess.run(["git", "check-ignore", "-q", "book/.staging/x/y.svg"], cwd=ROOT).returncode == 0
+    # killed after executing, before the commit record: the old outputs stay, and the
+    # chapter is still stale (the next build discards the staging folder)
+    staging = root / "book" / ".staging"
+    (root / "chapters" / "k.md").write_text(versioned("v2"))
+    code, _ = build(root, "--fresh-kernels", fault="staged")
+    assert code == -signal.SIGKILL and staging.is_dir() and not (staging / "k" / "COMMIT.json").exists()
+    assert published(root) == ("v1", "v1", "v1")
+    assert build(root, "--list")[1] == "k: changed: chapters/k.md\nbook: book/.staging left by an interrupted build\n"
+    # killed half-way through publishing (figures and tables moved, notebook not): the
+    # next build completes the publishing without executing anything
+    code, _ = build(root, "--fresh-kernels", fault="tables")
+    assert code == -signal.SIGKILL and (staging / "k" / "COMMIT.json").is_file()
+    assert published(root) == ("v2", "v2", "v1") and make("-q")[0] == 1
+    code, out = make()
+    assert code == 0 and "completed publishing k" in out and "every chapter is up to date" in out
+    assert published(root) == ("v2", "v2", "v2") and not staging.exists() and make("-q")[0] == 0
 
 
 # --- Ctrl-C and the lock ---------------------------------------------------------------------

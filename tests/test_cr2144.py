@@ -6,7 +6,7 @@ import pytest
 
 from smallpert import cr2144
 from smallpert.errors import DataError
-from smallpert.paths import book_dir
+from smallpert.paths import project_root
 
 KEYS = ("short_period_omega", "short_period_zeta", "phugoid_omega", "dutch_roll_omega",
         "dutch_roll_zeta", "roll_inv_T", "spiral_inv_T")
@@ -40,7 +40,9 @@ def test_unknown_condition_is_a_data_error():
 
 
 def test_modes_table_explains_every_difference_over_5_percent():
-    path = book_dir() / "tables" / "16-8a-validation-cr2144" / "cr2144-modes.csv"
+    # the committed table (the suite's SMALLPERT_BOOK_DIR is nbval's scratch folder, which
+    # holds it only once a worker has run the 16.8A notebook)
+    path = project_root() / "book" / "tables" / "16-8a-validation-cr2144" / "cr2144-modes.csv"
     rows = list(csv.DictReader(path.open(encoding="utf-8")))
     assert {r["condition"] for r in rows} == set(cr2144.CONDITIONS)
     assert {r["quantity"] for r in rows} <= {"omega_n", "zeta", "one_over_T"}
