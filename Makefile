@@ -21,15 +21,16 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # imports (pytest's plugin packages included): about 1.3 s a process, on every run.
 unexport PYTHONDONTWRITEBYTECODE
 
-.PHONY: all book FORCE rebuild test test-suite test-grading test-browser test-pdf test-explore unit lab clean bench env html pdf help
+.PHONY: all book FORCE rebuild test test-suite test-build test-grading test-browser test-pdf test-explore unit lab clean bench env html pdf help
 
 all: book
 
 help:
 	@echo "make          set up .venv, execute the chapters whose inputs or outputs changed"
 	@echo "make rebuild  execute every chapter (BUILD_ARGS=--fresh-kernels: a new kernel for each)"
-	@echo "make test     ruff, unit tests + notebook validation (nbval), the grading tests, then the browser check of the HTML book"
+	@echo "make test     ruff, unit tests + notebook validation (nbval), the build tool's tests, the grading tests, then the browser check of the HTML book"
 	@echo "make test-suite  ruff, unit tests + nbval alone (NBVAL_KERNELS=fresh: a new kernel per notebook)"
+	@echo "make test-build  the build tool (tools/build.py, make) on tiny trees: staleness, kills, Ctrl-C, the lock"
 	@echo "make test-explore  property tests with random seeds and more examples"
 	@echo "make lab      JupyterLab on chapters/ (jupytext pairing)"
 	@echo "make html     the HTML book (Jupyter Book) in book/_build/site"
@@ -76,14 +77,15 @@ FORCE:
 rebuild: $(ENV_STAMP)
 	$(PY) tools/build.py --all $(BUILD_ARGS)
 
-# `make test`: the unit tests and nbval (test-suite), the homework grading tests
-# (test-grading), then the browser check of the HTML book (test-browser), in that order;
-# each can be run (and timed) alone, and each has its own time budget (make bench).
-test: test-suite test-grading test-browser
+# `make test`: the unit tests and nbval (test-suite), the build tool's tests (test-build),
+# the homework grading tests (test-grading), then the browser check of the HTML book
+# (test-browser), in that order; each can be run (and timed) alone, and each has its own
+# time budget (make bench).
+test: test-suite test-build test-grading test-browser
 
 # ruff (pyflakes and bugbear rules) first, then unit tests and nbval in one pytest run on
 # two workers (pytest-xdist): `--dist loadfile` keeps each notebook's cells together in one
-# worker, and tests/conftest.py hands out the long files (the build test, the notebooks)
+# worker, and tests/conftest.py hands out the long files (the notebooks)
 # first (`--no-loadscope-reorder` keeps that order). nbval re-executes the committed
 # notebooks and compares every output, on one warmed kernel per worker that is reset to a
 # fresh kernel's state before each notebook (tests/nbval_kernels.py; NBVAL_KERNELS=fresh for
@@ -98,7 +100,13 @@ test-suite: $(ENV_STAMP)
 	SMALLPERT_BOOK_DIR=$$scratch SMALLPERT_NBVAL_KERNELS=$(NBVAL_KERNELS) $(PY) -m pytest -q \
 	  -p no:cacheprovider -p tests.nbval_kernels -n 2 --dist loadfile --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval-sanitize.cfg \
 	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py \
-	  --ignore=tests/test_pdf.py tests book/notebooks
+	  --ignore=tests/test_pdf.py --ignore=tests/test_build.py tests book/notebooks
+
+# The build tool on tiny project trees (tests/test_build.py): every build there is a real
+# tools/build.py or make process with its own kernels, killed, interrupted or made to wait
+# on purpose, like the grading tests' sandboxes; its own budget (about 20 s, make bench).
+test-build: $(ENV_STAMP)
+	$(PY) -m pytest -q -p no:cacheprovider tests/test_build.py
 
 # The homework tests (tests/test_homework.py, tests/test_grading.py): the release, the
 # solutions' full marks, and adversarial submissions graded in their sandboxes. One worker

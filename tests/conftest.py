@@ -33,10 +33,10 @@ def printed_b747():
     return load_printed("b747")
 
 
-# Files that take seconds each (measured with --durations): the build test runs the build in
-# subprocesses, every notebook runs in its own kernel, the symbolic and nonlinear-model tests
-# derive and lambdify sympy models. The rest are short.
-_LONG = ("test_build.py", "*.ipynb")
+# Files that take seconds each (measured with --durations): every notebook runs all its cells,
+# the symbolic and nonlinear-model tests derive and lambdify sympy models. The rest are short.
+# (tests/test_build.py, the longest file, runs alone: make test-build.)
+_LONG = ("*.ipynb",)
 _MEDIUM = ("test_nonlinear.py", "test_symbolic_*.py", "test_flying_qualities.py")
 
 

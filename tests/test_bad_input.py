@@ -135,7 +135,7 @@ FILE_CASES = [
     ("Ixz-1e160", set_value(B747, C2, "Ixz", '"1e160 slug*ft**2"'), "Ixz", "2", "plausible range"),
     ("cbar-1.7e308", set_value(B747, "geometry", "cbar", '"1.7e308 ft"'), "geometry.cbar", None, ""),
     ("weight-9**9**5", set_value(B747, C2, "weight", '"9**9**5 lbf"'), "weight", "2", "no arithmetic"),
-    ("Zwdot-one", _zwdot_one(), "coefficients.CL_alphadot", "2", "mass matrix is singular"),
+    ("Zwdot-one", _zwdot_one, "coefficients.CL_alphadot", "2", "mass matrix is singular"),
     ("weight-1e-200", set_value(B747, C2, "weight", '"1e-200 lbf"'), "weight", "2", "plausible range"),
     ("kV-nan", set_value(B747, C2, "thrust", "{kV = nan}"), "thrust.kV", "2", "has no unit"),
     ("kV-wrong-unit", set_value(B747, C2, "thrust", '{kV = "3 m/s"}'), "thrust.kV", "2", "cannot be converted"),
@@ -254,6 +254,8 @@ def test_enough_cases():
 @pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
 def test_malformed_aircraft_file(tmp_path, capsys, case):
     name, content, field, condition, needle = case
+    if callable(content):  # a case whose file needs the library: made when it runs, not at collection
+        content = content()
     path = tmp_path / "plane.toml"
     if isinstance(content, bytes):
         path.write_bytes(content)

@@ -6,7 +6,9 @@ Reports, on this machine:
 2. the full build (``make rebuild``: every chapter, two at a time) against the plain-script
    floor (the scripts run two at a time as well, so both use the same parallelism);
 3. ``make test-suite`` (unit tests + nbval, CI unset, as ``.ci/run`` runs it) right after
-   ``make rebuild``, and their ratio against the target of at most 1.5; a no-op ``make``;
+   ``make rebuild``, twice in turn (this machine's speed drifts by 10-25 % within minutes:
+   each pair is timed on the same machine state), and their ratio against the target of at
+   most 1.5; ``make test-build`` (its own budget, about 20 s); a no-op ``make``;
 4. the symbolic chapters (16.2-16.5) with a cold and a warm derivation cache;
 5. the 10 000-point parameter sweep of tools/bench_sweep.py, if present;
 6. the homework: the release from scratch, grading the 8 solutions, ``make test-grading``
@@ -85,10 +87,13 @@ def main() -> int:
 
     # 1-2. full build and, right after it on the same machine state, make test; then the
     # same code as plain scripts (two at a time, like the build)
-    full, out = sh(["make", "-s", "rebuild"])
-    in_build = build_times(out)
     test_env = {k: v for k, v in os.environ.items() if k != "CI"}
-    test, test_out = sh(["make", "-s", "test-suite"], env=test_env)
+    pairs = []
+    for _ in range(2):
+        full, out = sh(["make", "-s", "rebuild"])
+        test, test_out = sh(["make", "-s", "test-suite"], env=test_env)
+        pairs.append((full, test))
+    in_build = build_times(out)
     with tempfile.TemporaryDirectory() as tmp:
         scripts = to_scripts(names, Path(tmp))
         env = script_env(Path(tmp) / "book")
@@ -103,13 +108,17 @@ def main() -> int:
         print(f"{name:<40} {b:>10.2f} {s:>11.2f} {b / s:>7.2f}")
     print(f"{'full build, 2 at a time (wall)':<40} {full:>10.2f} {floor:>11.2f} {full / floor:>7.2f}")
 
-    # 3. make test against make rebuild, and a no-op make
+    # 3. make test-suite against make rebuild (each pair in turn), make test-build, a no-op make
     summary = [line for line in test_out.splitlines() if re.search(r"\d+ passed", line)]
-    ratio = test / full
-    print(f"\nmake rebuild: {full:.2f} s")
-    print(f"make test-suite (unit tests + nbval): {test:.2f} s ({summary[-1].strip() if summary else 'no summary'})")
-    print(f"test-suite / make rebuild: {ratio:.2f} (target <= {TEST_TARGET}: "
+    print(f"\nmake test-suite (unit tests + nbval): {summary[-1].strip() if summary else 'no summary'}")
+    for i, (full, test) in enumerate(pairs, 1):
+        print(f"pair {i}: make rebuild {full:.2f} s, make test-suite {test:.2f} s, ratio {test / full:.2f}")
+    ratio = sum(t for _, t in pairs) / sum(f for f, _ in pairs)
+    print(f"test-suite / make rebuild, both pairs: {ratio:.2f} (target <= {TEST_TARGET}: "
           f"{'met' if ratio <= TEST_TARGET else 'NOT met'})")
+    build_tests, out = sh(["make", "-s", "test-build"], env=test_env)
+    summary = [line for line in out.splitlines() if re.search(r"\d+ passed", line)]
+    print(f"make test-build: {build_tests:.1f} s ({summary[-1].strip() if summary else 'no summary'}; budget about 20)")
     sh(["make", "-s"])
     noop, _ = sh(["make", "-s"])
     print(f"no-op make: {noop:.2f} s")
