@@ -191,7 +191,7 @@ def test_cap_undefined_without_lift_gradient(b747):
 
 
 def test_b747_and_navion_assessments(spec, b747):
-    assert fq.airplane_class("Boeing 747") == "III"
+    assert fq.airplane_class(b747) == fq.airplane_class(b747.condition("2")) == "III"
     assert [fq.flight_phase_category(b747.condition(c)) for c in b747.condition_ids] == ["C", "B", "B", "B", "B"]
 
     def levels(cid):

@@ -10,13 +10,16 @@ from contextlib import redirect_stdout
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from smallpert import approximations as ap
 from smallpert.analysis import lateral_analysis
 from smallpert.axes import (fit_body_inertia, inertia_tensor, inertia_to_body, inertia_to_stability,
                             rate_derivatives_printed, rate_derivatives_to_stability, T_SB)
 from smallpert.data import load_aircraft, load_printed, printed_tolerance, printed_value
-from smallpert.derivatives import lateral_derivatives, primed_inertias, primed_lateral_derivatives
+from smallpert.derivatives import (lateral_derivatives, primed_inertias, primed_lateral_derivatives, primed_pair,
+                                   unprimed_pair)
 from smallpert.errors import DataError, ModeIdentificationError
 from smallpert.models import (lateral_hybrid, lateral_matrices, lateral_matrices_6, lateral_system,
                               lateral_transform)
@@ -486,3 +489,16 @@ def test_modes_in_either_state_order(cond2):
         va, vb = a.eigenvector, T @ b.eigenvector
         k = int(np.argmax(np.abs(va)))
         assert np.allclose(va / va[k], vb / vb[k], atol=1e-10)
+
+
+@given(L=st.floats(-50, 50), N=st.floats(-50, 50), Ixx=st.floats(1e5, 5e7), Izz=st.floats(1e5, 5e7),
+       ratio=st.floats(-0.9, 0.9))
+def test_primed_pair_solves_the_coupled_roll_yaw_equations(L, N, Ixx, Izz, ratio):
+    """16.236: p' - i1 r' = L, r' - i2 p' = N, so (L', N') solve [[1, -i1], [-i2, 1]] (L', N') = (L, N);
+    unprimed_pair undoes primed_pair."""
+    Ixz = ratio * math.sqrt(Ixx * Izz)  # |Ixz| < sqrt(Ixx Izz): 1 - i1 i2 > 0
+    i1, i2 = Ixz / Ixx, Ixz / Izz
+    Lp, Np = primed_pair(L, N, Ixx, Izz, Ixz)
+    expected = np.linalg.solve([[1.0, -i1], [-i2, 1.0]], [L, N])
+    assert (Lp, Np) == pytest.approx(tuple(expected), rel=1e-9, abs=1e-9)
+    assert unprimed_pair(Lp, Np, Ixx, Izz, Ixz) == pytest.approx((L, N), rel=1e-9, abs=1e-9)

@@ -12,7 +12,9 @@ import numpy as np
 
 from . import axes
 from .data import load_printed, printed_value
+from .derivatives import primed_pair, unprimed_pair
 from .errors import DataError
+from .modes import characteristics
 
 __all__ = ["CONDITIONS", "G_FT", "condition", "published", "report_longitudinal", "report_lateral",
            "report_modes", "lateral_in_stability_axes"]
@@ -61,10 +63,12 @@ def report_lateral(cid: str) -> np.ndarray:
 
 
 def _pairs_and_reals(A):
+    """(zeta, omega_n) of each oscillatory pair, by frequency, and 1/T of each real root, by size."""
     ev = np.linalg.eigvals(A)
     pairs = sorted((e for e in ev if e.imag > 1e-9), key=abs)
     reals = sorted((e.real for e in ev if abs(e.imag) <= 1e-9), key=abs)
-    return [(-e.real / abs(e), abs(e)) for e in pairs], [-r for r in reals]
+    modes = [characteristics([e, e.conjugate()]) for e in pairs]
+    return [(m["zeta"], m["omega_n"]) for m in modes], [-r for r in reals]
 
 
 def report_modes(cid: str) -> dict[str, float]:
@@ -76,11 +80,6 @@ def report_modes(cid: str) -> dict[str, float]:
             "dutch_roll_zeta": dr[0], "dutch_roll_omega": dr[1]}
 
 
-def _prime(L, N, Ix, Iz, Ixz):
-    G = 1.0 / (1.0 - Ixz**2 / (Ix * Iz))
-    return G * (L + Ixz / Ix * N), G * (N + Ixz / Iz * L)
-
-
 def lateral_in_stability_axes(cid: str) -> dict[str, float]:
     """Table IX-8's primed moment derivatives moved to stability axes (SI = per rad, 1/s).
 
@@ -90,15 +89,13 @@ def lateral_in_stability_axes(cid: str) -> dict[str, float]:
     """
     c, d = condition(cid), _block("lateral", cid)
     a, Ix, Iz, Ixz = np.radians(c["alpha"]), c["Ix"], c["Iz"], c["Ixz"]
-    G = 1.0 / (1.0 - Ixz**2 / (Ix * Iz))
-    M = G * np.array([[1.0, Ixz / Ix], [Ixz / Iz, 1.0]])
-    un = {k: np.linalg.solve(M, [d["L" + k], d["N" + k]]) for k in ("b", "p", "r")}
+    un = {k: unprimed_pair(d["L" + k], d["N" + k], Ix, Iz, Ixz) for k in ("b", "p", "r")}
     Ixs, Izs, Ixzs = axes.inertia_to_stability(Ix, Iz, Ixz, a)
     Lb, Nb = axes.moment_derivatives_to_stability(un["b"][0] * Ix, un["b"][1] * Iz, a)
     R = axes.rate_derivatives_to_stability([[un["p"][0] * Ix, un["r"][0] * Ix],
                                             [un["p"][1] * Iz, un["r"][1] * Iz]], a)
     out = {}
     for name, (L, N) in (("beta", (Lb, Nb)), ("p", (R[0, 0], R[1, 0])), ("r", (R[0, 1], R[1, 1]))):
-        out["L" + name], out["N" + name] = _prime(L / Ixs, N / Izs, Ixs, Izs, Ixzs)
+        out["L" + name], out["N" + name] = primed_pair(L / Ixs, N / Izs, Ixs, Izs, Ixzs)
     out["Ixz_stability"] = Ixzs
     return out

@@ -26,6 +26,8 @@ __all__ = [
     "primed_inertias",
     "PrimedLateralDerivatives",
     "primed_lateral_derivatives",
+    "primed_pair",
+    "unprimed_pair",
     "LATERAL_FORMULAS",
 ]
 
@@ -261,16 +263,28 @@ def primed_lateral_derivatives(d: LateralDerivatives) -> PrimedLateralDerivative
     if isinstance(d, PrimedLateralDerivatives):
         return d
     i1, i2 = inertia_ratios(d.Ixx, d.Izz, d.Ixz)
+    out = {}
+    for s in ("beta", "p", "r", "da", "dr"):
+        out["Y" + s] = getattr(d, "Y" + s)
+        out["L" + s], out["N" + s] = primed_pair(getattr(d, "L" + s), getattr(d, "N" + s), d.Ixx, d.Izz, d.Ixz)
+    return PrimedLateralDerivatives(**out, U0=d.U0, g=d.g, gamma0=d.gamma0, i1=i1, i2=i2, hatted=d)
+
+
+def primed_pair(L: float, N: float, Ixx: float, Izz: float, Ixz: float) -> tuple[float, float]:
+    """One pair of moment derivatives primed, 16.236h: L' = (L + i1 N) / (1 - i1 i2),
+    N' = (i2 L + N) / (1 - i1 i2), with i1, i2 of 16.236d."""
+    i1, i2 = inertia_ratios(Ixx, Izz, Ixz)
     den = 1.0 - i1 * i2
     if den <= 0:
         raise ModelError(f"1 - i1 i2 = {den:.4g} <= 0: non-physical inertias (16.236e)")
-    out = {}
-    for s in ("beta", "p", "r", "da", "dr"):
-        L, N = getattr(d, "L" + s), getattr(d, "N" + s)
-        out["Y" + s] = getattr(d, "Y" + s)
-        out["L" + s] = (L + i1 * N) / den
-        out["N" + s] = (i2 * L + N) / den
-    return PrimedLateralDerivatives(**out, U0=d.U0, g=d.g, gamma0=d.gamma0, i1=i1, i2=i2, hatted=d)
+    return (L + i1 * N) / den, (i2 * L + N) / den
+
+
+def unprimed_pair(Lp: float, Np: float, Ixx: float, Izz: float, Ixz: float) -> tuple[float, float]:
+    """The inverse of :func:`primed_pair`: L = L' - i1 N', N = N' - i2 L' (16.236h solved
+    for L and N; substitute to check: L' - i1 N' = L (1 - i1 i2) / (1 - i1 i2))."""
+    i1, i2 = inertia_ratios(Ixx, Izz, Ixz)
+    return Lp - i1 * Np, Np - i2 * Lp
 
 
 # The "formula" column of Table 16.10, as LaTeX (coefficients per radian, rates made

@@ -69,7 +69,13 @@ class Response:
 
 
 def _free_responses(stack, r: Response) -> np.ndarray:
-    """(K, n_out, len(t)) free responses, stepped exactly with Phi(dt) = e^{A dt} (16.105)."""
+    """(K, n_out, len(t)) free responses, stepped exactly with Phi(dt) = e^{A dt} (16.105).
+
+    The free part of :func:`smallpert.lti.convolution_response` (without its stack of
+    e^{A k dt} matrices and convolutions, which a free response does not need), written out
+    here rather than calling python-control's ``initial_response`` once per grid matrix: an
+    explorable precomputes hundreds of them, and one ``expm`` and a matrix-vector product
+    per step is what that costs at the least."""
     from scipy.linalg import expm
 
     t = np.asarray(r.t, dtype=float)

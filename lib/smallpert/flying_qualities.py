@@ -380,24 +380,18 @@ def spiral_level(t_double, cls: str, category: str, *, spec=None) -> int:
 
 # --- class and flight phase of the book's aircraft -------------------------------------------
 
-_AIRCRAFT_CLASS = {"Boeing 747": "III", "Navion": "I"}
-
-
 def airplane_class(aircraft) -> str:
     """8785C 3.1.1 class of an aircraft: the ``airplane_class`` of its data file (an
-    :class:`~smallpert.data.Aircraft` or :class:`~smallpert.data.FlightCondition`), or, for a
-    bare name, the book's table (the Boeing 747 is Class III, the Navion Class I)."""
+    :class:`~smallpert.data.Aircraft` or :class:`~smallpert.data.FlightCondition`; the
+    Boeing 747's file says Class III, the Navion's Class I)."""
     cls = getattr(aircraft, "airplane_class", None)
     if cls:
         return cls
     name = getattr(aircraft, "name", None) or getattr(aircraft, "aircraft", None) or aircraft
-    if isinstance(name, str) and name in _AIRCRAFT_CLASS:
-        return _AIRCRAFT_CLASS[name]
-    message = (f"no airplane class known for {name!r} (give airplane_class in its data file); "
-               f"the book's table knows {sorted(_AIRCRAFT_CLASS)}")
+    message = f"no airplane class known for {name!r} (give airplane_class in its data file)"
     if getattr(aircraft, "file", None):
         raise DataError(message, file=aircraft.file, field="airplane_class")
-    raise ModelError(message)
+    raise ModelError(message + "; pass its Aircraft or FlightCondition, not a name")
 
 
 _TERMINAL = re.compile(r"approach|landing|take-?off|wave-?off|go-?around", re.IGNORECASE)

@@ -136,17 +136,11 @@ def _ref_1(v):
     return r, wrong, dict(A=A)
 
 
-def _modal_check_data(fc):
-    d, A, B, mb = _lon(fc)
-    return A, mb
-
-
 def _ref_2(v):
     fc = _b747(v["condition"])
-    A, mb = _modal_check_data(fc)
-    ev = np.linalg.eigvals(A)
-    r = dict(eigenvalues=ev)
-    w, V = np.linalg.eig(A)
+    _, A, _, mb = _lon(fc)  # mb: the modes, identified from A's eigenvectors
+    w, V = np.linalg.eig(A)  # the eigenvalues, and the left eigenvectors the self-checks project on
+    r = dict(eigenvalues=w)
     extra = dict(A=A, w=w, W=np.linalg.inv(V),
                  sp=np.array([complex(e) for e in mb["short_period"].eigenvalues]),
                  ph=np.array([complex(e) for e in (mb["phugoid"] if "phugoid" in mb else mb["phugoid_real"]).eigenvalues]))

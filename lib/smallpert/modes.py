@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import ModeIdentificationError, ModelError
-from .validate import square_matrix
+from .validate import choice, square_matrix
 
 __all__ = [
     "Mode", "characteristics", "eig_sorted", "longitudinal_modes", "modes_by_name",
@@ -323,8 +323,7 @@ def _to_rbpp(order: str, U0):
     """T with x_(r,beta,p,phi) = T x_order."""
     from .models import LAT_ORDERS, lateral_transform
 
-    if order not in LAT_ORDERS:
-        raise ModelError(f"order must be one of {sorted(LAT_ORDERS)}, not {order!r}")
+    choice("order", order, sorted(LAT_ORDERS))
     if order == "r,beta,p,phi":
         return np.eye(4)
     if U0 is None or not U0 > 0:

@@ -29,6 +29,7 @@ from typing import Mapping
 
 from .errors import DataError
 from .paths import data_dir
+from .schema import Field, Where, read_table
 
 __all__ = ["CONFIDENCE", "METHODS", "Part", "Provenance", "data_files", "load_provenance",
            "read_provenance", "to_markdown"]
@@ -36,10 +37,22 @@ __all__ = ["CONFIDENCE", "METHODS", "Part", "Provenance", "data_files", "load_pr
 CONFIDENCE = ("checked", "consistent", "unchecked")
 METHODS = ("transcribed", "read from figure", "computed")
 
-_REQUIRED = ("source", "method", "checked_against", "confidence")
-_OPTIONAL = ("notes", "parts")
-_PART_REQUIRED = ("where", "confidence", "note")
-_PART_OPTIONAL = ("method", "checked_against")
+# the fields of [provenance] and of each [[provenance.parts]], checked by schema.read_table
+_SCHEMA = {
+    "source": Field("text", required=True),
+    "method": Field("choice", required=True, choices=METHODS, label="method"),
+    "checked_against": Field("strings", required=True),
+    "confidence": Field("choice", required=True, choices=CONFIDENCE, label="confidence grade"),
+    "notes": Field("text"),
+    "parts": Field("tables"),
+}
+_PART_SCHEMA = {
+    "where": Field("text", required=True),
+    "confidence": _SCHEMA["confidence"],
+    "note": Field("text", required=True),
+    "method": Field("choice", choices=METHODS, label="method"),
+    "checked_against": Field("strings"),
+}
 
 
 @dataclass(frozen=True)
@@ -66,35 +79,13 @@ class Provenance:
     parts: tuple[Part, ...] = ()
 
 
-def _text(value, *, file, field) -> str:
-    if not isinstance(value, str) or not value.strip():
-        raise DataError("must be a non-empty string", file=file, field=field)
-    return " ".join(value.split())
+def _flat(text) -> str:
+    """Free text with its line breaks and runs of spaces made single spaces."""
+    return " ".join(text.split())
 
 
-def _choice(value, allowed, *, file, field) -> str:
-    value = _text(value, file=file, field=field)
-    if value not in allowed:
-        raise DataError(f"{value!r} is not one of {', '.join(allowed)}", file=file, field=field)
-    return value
-
-
-def _texts(value, *, file, field) -> tuple[str, ...]:
-    if not isinstance(value, list) or not value:
-        raise DataError("must be a non-empty list of strings", file=file, field=field)
-    return tuple(_text(v, file=file, field=f"{field}[{i}]") for i, v in enumerate(value))
-
-
-def _fields(table, required, optional, *, file, field) -> None:
-    if not isinstance(table, Mapping):
-        raise DataError("must be a table", file=file, field=field)
-    missing = [k for k in required if k not in table]
-    if missing:
-        raise DataError("missing", file=file, field=f"{field}.{missing[0]}")
-    unknown = sorted(set(table) - set(required) - set(optional))
-    if unknown:
-        raise DataError(f"unknown field (known: {', '.join(required + optional)})",
-                        file=file, field=f"{field}.{unknown[0]}")
+def _flats(texts) -> tuple[str, ...]:
+    return tuple(_flat(t) for t in texts or ())
 
 
 def _exists(raw: Mapping, where: str) -> bool:
@@ -127,36 +118,22 @@ def read_provenance(raw: Mapping, file: str | Path) -> Provenance | None:
                             "(see smallpert.provenance)", file=str(file), field="provenance")
         return None
     file = str(file)
-    table = raw["provenance"]
-    _fields(table, _REQUIRED, _OPTIONAL, file=file, field="provenance")
+    table = read_table(raw["provenance"], _SCHEMA, Where(file, path="provenance"))
     parts = []
-    items = table.get("parts", [])
-    if not isinstance(items, list):
-        raise DataError("must be an array of tables ([[provenance.parts]])",
-                        file=file, field="provenance.parts")
-    for i, item in enumerate(items):
-        field = f"provenance.parts[{i}]"
-        _fields(item, _PART_REQUIRED, _PART_OPTIONAL, file=file, field=field)
-        where = _text(item["where"], file=file, field=f"{field}.where")
-        if not _exists(raw, where):
-            raise DataError(f"names {where!r}, which the file does not hold", file=file,
-                            field=f"{field}.where")
-        parts.append(Part(
-            where=where,
-            confidence=_choice(item["confidence"], CONFIDENCE, file=file, field=f"{field}.confidence"),
-            note=_text(item["note"], file=file, field=f"{field}.note"),
-            method=(_choice(item["method"], METHODS, file=file, field=f"{field}.method")
-                    if "method" in item else None),
-            checked_against=(_texts(item["checked_against"], file=file, field=f"{field}.checked_against")
-                             if "checked_against" in item else ()),
-        ))
+    for i, item in enumerate(table["parts"] or ()):
+        where = Where(file, path=f"provenance.parts[{i}]")
+        part = read_table(item, _PART_SCHEMA, where)
+        if not _exists(raw, part["where"]):
+            raise where.fail(f"names {part['where']!r}, which the file does not hold", "where")
+        parts.append(Part(where=part["where"], confidence=part["confidence"], note=_flat(part["note"]),
+                          method=part["method"], checked_against=_flats(part["checked_against"])))
     return Provenance(
         file=Path(file).name,
-        source=_text(table["source"], file=file, field="provenance.source"),
-        method=_choice(table["method"], METHODS, file=file, field="provenance.method"),
-        checked_against=_texts(table["checked_against"], file=file, field="provenance.checked_against"),
-        confidence=_choice(table["confidence"], CONFIDENCE, file=file, field="provenance.confidence"),
-        notes=_text(table["notes"], file=file, field="provenance.notes") if "notes" in table else "",
+        source=_flat(table["source"]),
+        method=table["method"],
+        checked_against=_flats(table["checked_against"]),
+        confidence=table["confidence"],
+        notes=_flat(table["notes"] or ""),
         parts=tuple(parts),
     )
 

@@ -10,7 +10,8 @@ schema (None when absent), quantities converted to SI.
 Structural kinds: ``"text"`` (a non-empty string), ``"number"`` (a bare finite number, no
 unit), ``"choice"`` (one of ``choices``), ``"choices"`` (a non-empty list of
 ``choices``), ``"table"`` (a TOML table, checked by its owner), ``"tables"`` (a non-empty
-array of tables) and ``"texts"`` (a table of strings).
+array of tables), ``"texts"`` (a table of strings) and ``"strings"`` (a non-empty list of
+non-empty strings).
 """
 
 from __future__ import annotations
@@ -84,6 +85,8 @@ _SHAPES = {
     "text": (lambda v: isinstance(v, str) and bool(v.strip()), "a non-empty string"),
     "texts": (lambda v: isinstance(v, dict) and all(isinstance(x, str) for x in v.values()),
               "a table of strings (free text)"),
+    "strings": (lambda v: isinstance(v, list) and bool(v) and all(isinstance(x, str) and x.strip() for x in v),
+                "a non-empty list of non-empty strings"),
     "table": (lambda v: isinstance(v, dict), "a table"),
     "tables": (lambda v: isinstance(v, list) and bool(v) and all(isinstance(r, dict) for r in v),
                "a non-empty array of tables ([[...]])"),
