@@ -5,20 +5,58 @@ import csv
 import pytest
 
 from smallpert import cr2144
+from smallpert.data import load_printed, printed_tolerance
 from smallpert.errors import DataError
+from smallpert.units import SLUG_FT2
 from smallpert.paths import project_root
 
-KEYS = ("short_period_omega", "short_period_zeta", "phugoid_omega", "dutch_roll_omega",
-        "dutch_roll_zeta", "roll_inv_T", "spiral_inv_T")
+# The published modes the report's own printed derivatives do NOT reproduce within their
+# rounding (beyond the first-order bound below): the report computed its modes from its
+# simulator model (Boeing D6-30643), not from these three-figure derivatives. 9 % of the
+# phugoid damping at condition 2 is the largest such gap.
+BEYOND_ROUNDING = {("2", "phugoid_zeta"), ("5", "phugoid_zeta"), ("9", "phugoid_zeta"), ("7", "short_period_zeta")}
+
+
+def modes_moved(cid, table, key, delta):
+    """The report's modes with one printed value of Table IX-3, IX-4 or IX-8 moved by ``delta``."""
+    block = cr2144._block
+
+    def moved(t, c):
+        values = block(t, c)
+        return {**values, key: values[key] + delta} if (t, c) == (table, cid) else values
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(cr2144, "_block", moved)
+        return cr2144.report_modes(cid)
+
+
+def rounding_bound(cid) -> dict:
+    """For each mode quantity, the first-order bound of what the rounding of every printed
+    input (half a unit of its last digit: flight condition, derivatives) can move it:
+    sum over inputs of |central difference over +-rounding| / 2."""
+    raw = load_printed(cr2144.FILE)
+    bound = dict.fromkeys(cr2144.report_modes(cid), 0.0)
+    for table in ("conditions", "longitudinal", "lateral"):
+        for key, text in raw[table][cid].items():
+            tol = printed_tolerance(text)
+            up, down = modes_moved(cid, table, key, tol), modes_moved(cid, table, key, -tol)
+            for q in bound:
+                bound[q] += abs(up[q] - down[q]) / 2.0
+    return bound
 
 
 @pytest.mark.parametrize("cid", cr2144.CONDITIONS)
-def test_report_derivatives_reproduce_its_published_modes(cid):
-    pub, own = cr2144.published(cid), cr2144.report_modes(cid)
-    for k in KEYS:
-        tol = 0.045 if k == "phugoid_omega" else 0.02
-        assert own[k] == pytest.approx(pub[k], rel=tol), (cid, k)
-    assert own["phugoid_zeta"] == pytest.approx(pub["phugoid_zeta"], rel=0.10)
+def test_report_derivatives_reproduce_its_published_modes_within_rounding(cid):
+    """Each published mode quantity (Tables IX-5, IX-9) equals the one the report's printed
+    derivatives give, to within what the rounding of those derivatives and of the published
+    value allows; the quantities of BEYOND_ROUNDING really lie outside (the list is not slack)."""
+    raw = load_printed(cr2144.FILE)
+    pub, own, bound = cr2144.published(cid), cr2144.report_modes(cid), rounding_bound(cid)
+    assert set(pub) == set(own)
+    for q in pub:
+        allowed = bound[q] + printed_tolerance(raw["modes"][cid][q])
+        within = abs(own[q] - pub[q]) <= allowed
+        assert within != ((cid, q) in BEYOND_ROUNDING), (cid, q, own[q], pub[q], allowed)
 
 
 def test_zwdot_sign_matters():
@@ -30,7 +68,7 @@ def test_zwdot_sign_matters():
 def test_stability_axis_inertia_of_the_report_equals_the_source():
     from smallpert.data import load_aircraft
     fc = load_aircraft("b747").conditions["9"]
-    ixz = cr2144.lateral_in_stability_axes("9")["Ixz_stability"] * 14.5939 * 0.3048**2
+    ixz = cr2144.lateral_in_stability_axes("9")["Ixz_stability"] * SLUG_FT2
     assert ixz == pytest.approx(fc.Ixz, rel=2e-3)
 
 

@@ -11,7 +11,19 @@ import numpy as np
 
 from .errors import ModelError
 
-__all__ = ["free_response", "forced_response", "piecewise_linear", "pulse", "step"]
+__all__ = ["free_system", "free_response", "forced_response", "piecewise_linear", "pulse", "step"]
+
+
+def free_system(A, name: str):
+    """x-dot = A x as a python-control system for :func:`free_response`: every state an
+    output (C = I) and one input column of zeros (python-control wants at least one)."""
+    import control
+
+    from .validate import square_matrix
+
+    A = square_matrix("A", A)
+    n = A.shape[0]
+    return control.ss(A, np.zeros((n, 1)), np.eye(n), np.zeros((n, 1)), name=name)
 
 
 def free_response(sys, x0, t):
