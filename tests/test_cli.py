@@ -68,3 +68,14 @@ def test_bad_file_through_a_real_process(tmp_path):
     res = subprocess.run([sys.executable, "-m", "smallpert", "modes", str(bad)], capture_output=True, text=True)
     assert res.returncode == 2
     assert "geometry.S" in res.stderr and "Traceback" not in res.stderr
+
+
+def test_reader_gone_ends_quietly():
+    """`python -m smallpert modes b747 | head`: the reader closing its end of the pipe ends the
+    output with SIGPIPE's status and no traceback (here the reader closes before any output,
+    so the very first write fails)."""
+    proc = subprocess.Popen([sys.executable, "-m", "smallpert", "modes", "b747", "--axis", "lat"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=60) == 141 and err == ""

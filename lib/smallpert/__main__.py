@@ -4,7 +4,8 @@ AIRCRAFT is a name under ``data/aircraft/`` or a path to a TOML file. Bad input 
 argument, a malformed file, a condition whose model cannot be formed or whose results are
 not finite) prints one message on stderr naming the file, the condition and the field, and
 exits with status 2, no traceback; with ``--json`` stdout then holds an error object,
-``{"error": {"message": ..., "file": ..., "condition": ..., "field": ...}}``.
+``{"error": {"message": ..., "file": ..., "condition": ..., "field": ...}}``. A reader that
+stops early (``... | head``) ends the output quietly, with status 141 as after SIGPIPE.
 """
 
 from __future__ import annotations
@@ -12,8 +13,11 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import warnings
+
+BROKEN_PIPE = 128 + 13  # the status of a process ended by SIGPIPE, as shells report it
 
 
 class _UsageError(Exception):
@@ -119,9 +123,20 @@ def main(argv=None) -> int:
     if args.json:
         docs = [{"aircraft": aircraft.name, "condition": fc.id, "axis": args.axis,
                  "modes": [m.as_json() for m in modes]} for fc, modes in results]
-        print(json.dumps(docs[0] if args.condition is not None else docs, indent=2, allow_nan=False))
-    else:
-        print("\n\n".join(_human(aircraft, fc, args.axis, modes) for fc, modes in results))
+        return _emit(json.dumps(docs[0] if args.condition is not None else docs, indent=2, allow_nan=False))
+    return _emit("\n\n".join(_human(aircraft, fc, args.axis, modes) for fc, modes in results))
+
+
+def _emit(text: str) -> int:
+    """Print ``text``; 0, or BROKEN_PIPE without a traceback if the reader has gone."""
+    try:
+        print(text)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # Python's documented recipe (signal module, "Note on SIGPIPE"): stdout goes to
+        # /dev/null, so that the interpreter's own flush at exit does not fail again
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return BROKEN_PIPE
     return 0
 
 

@@ -57,7 +57,7 @@ def read_toml(path: Path, *, what: str, error=DataError) -> dict:
     except (OSError, ValueError) as exc:  # name too long, embedded NUL, permission, loop
         raise error(f"cannot open ({getattr(exc, 'strerror', None) or exc})", file=shown) from None
     if not stat.S_ISREG(st.st_mode):
-        raise error(f"not a regular file (a directory, device or pipe): a {what} file must be a TOML file",
+        raise error(f"not a regular file (a directory, device or pipe); {what} files are TOML files",
                     file=shown)
     if st.st_size > MAX_BYTES:
         raise error(f"{st.st_size} bytes: too large for a {what} file (at most {MAX_BYTES})", file=shown)
