@@ -8,15 +8,21 @@ line in-process (``main(argv)``), which keeps the 150-odd cases fast; two run as
 processes: the exit status of a quantity pint would take forever to evaluate, and a FIFO.
 """
 
+import io
 import json
+import math
 import os
 import re
 import subprocess
 import sys
+import tempfile
 import tomllib
 import warnings
+from contextlib import redirect_stderr, redirect_stdout
 
 import pytest
+from hypothesis import event, given
+from hypothesis import strategies as st
 
 from smallpert import flying_qualities as fq
 from smallpert.__main__ import main
@@ -382,3 +388,72 @@ def test_success_leaves_stderr_clean(capsys, aircraft, axis):
         code, out, err = run(capsys, ["modes", aircraft, "--axis", axis, "--json"])
     assert code == 0 and err == "" and not caught, (err, [str(w.message) for w in caught])
     assert len(json.loads(out)) >= 1
+
+
+# --- any value in any field: refused cleanly or analysed to finite numbers -------------------
+
+def _fuzz_fields():
+    """(section, key, unit or None) of every value of condition 2, its coefficients, the
+    geometry and gravity: a unit where the file writes one, None for a bare number."""
+    raw = tomllib.loads(B747)
+    out = []
+    for section, table in ((C2, raw["conditions"]["2"]), (f"{C2}.coefficients", raw["conditions"]["2"]["coefficients"]),
+                           ("geometry", raw["geometry"]), ("", {"gravity": raw["gravity"]})):
+        for key, value in table.items():
+            if isinstance(value, str) and key not in ("label", "flight_phase", "notes"):
+                out.append((section, key, _unit(value)))
+            elif isinstance(value, (int, float)) and not isinstance(value, bool):
+                out.append((section, key, None))
+    return out
+
+
+FUZZ_FIELDS = _fuzz_fields()
+_NUMBERS = st.one_of(st.floats(allow_nan=True, allow_infinity=True),
+                     st.floats(-1e3, 1e3), st.integers(-10**30, 10**30))
+
+
+def _toml_number(x) -> str:
+    if isinstance(x, float) and math.isnan(x):
+        return "nan"
+    if isinstance(x, float) and math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    return repr(x)
+
+
+@given(field=st.sampled_from(FUZZ_FIELDS), number=_NUMBERS, as_text=st.booleans(), lateral=st.booleans())
+def test_any_number_in_any_field_is_refused_or_finite(field, number, as_text, lateral):
+    """A data file with one value of condition 2 replaced by any number (NaN, inf, huge, tiny,
+    negative, zero; with the field's unit, or as a bare number): the command line either
+    analyses it (exit 0, valid JSON, every number finite) or refuses it (exit 2, one line on
+    stderr, an error object); never a traceback or an uncaught exception."""
+    section, key, unit = field
+    text = _toml_number(number)
+    value = f'"{text} {unit}"' if unit is not None and as_text else text
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "plane.toml")
+        with open(path, "w", encoding="utf-8") as fh:
+            fh.write(set_value(B747, section, key, value))
+        out, err = io.StringIO(), io.StringIO()
+        with redirect_stdout(out), redirect_stderr(err):
+            code = main(["modes", path, "--condition", "2", "--json", *(["--axis", "lat"] if lateral else [])])
+    doc = json.loads(out.getvalue(), parse_constant=lambda c: pytest.fail(f"{c} in the output"))
+    event(f"exit status {code}")
+    if code == 0:
+        assert err.getvalue() == "" and doc["modes"], (value, err.getvalue())
+        numbers = [v for m in doc["modes"] for v in _leaves(m) if isinstance(v, float)]
+        assert numbers and all(math.isfinite(v) for v in numbers), value
+    else:
+        assert code == 2, (code, value, err.getvalue())
+        assert err.getvalue().startswith("smallpert: error: ") and err.getvalue().count("\n") == 1, err.getvalue()
+        assert "Traceback" not in err.getvalue() and doc["error"]["message"]
+
+
+def _leaves(obj):
+    if isinstance(obj, dict):
+        for v in obj.values():
+            yield from _leaves(v)
+    elif isinstance(obj, list):
+        for v in obj:
+            yield from _leaves(v)
+    else:
+        yield obj
