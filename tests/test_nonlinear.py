@@ -219,10 +219,13 @@ def test_bad_arguments(cond2):
 
 @pytest.mark.parametrize("cid", ["2", "7"])
 def test_jacobian_agrees_with_the_symbolic_12_state_model(cid):
-    """An independent implementation: the symbolic rigid-body model of 16.1 in body axes
-    (``smallpert.symbolic.jacobian``, Jacobians by sympy and the implicit-function theorem),
-    with C_L0 from the weight and constant density, against this wind-axes model with the same
-    choices. Its (U, W, Q, Theta) block and elevator column must equal ours in (u, w, q, theta)."""
+    """The view against the model it views: the symbolic rigid-body model of 16.1 in body
+    axes (``smallpert.symbolic.jacobian``, exact Jacobians by sympy and the implicit-function
+    theorem, evaluated through the full 12-state residual), as the chapters make it (C_L0 from
+    the weight, constant density, thrust 16.76), against the wind-axes view's central
+    differences with the same choices. Its (U, W, Q, Theta) block and elevator column must
+    equal ours in (u, w, q, theta): the thrust-density option changes only the throttle column
+    and the h column, which this comparison leaves out."""
     from smallpert.symbolic.jacobian import model_for
 
     fc = load_aircraft("b747").condition(cid)
@@ -234,3 +237,40 @@ def test_jacobian_agrees_with_the_symbolic_12_state_model(cid):
     scale = np.abs(A) + 1e-4 * np.abs(A).max()
     assert np.max(np.abs(F[np.ix_(keep, keep)] - A) / scale) < 1e-6
     assert np.allclose(G[keep, 1], b, rtol=1e-7, atol=1e-9)
+
+
+@pytest.mark.parametrize("ac,cid,density", [("b747", "2", "isa"), ("b747", "9", "isa"),
+                                            ("navion", "1", "isa"), ("b747", "2", "constant")])
+def test_view_jacobian_is_the_symmetric_block_of_the_full_model(ac, cid, density):
+    """The view's 6x6 central-difference Jacobian in (V, alpha, q, theta, h, x_E), data C_L0
+    (trim off alpha = 0), equals the exact symbolic Jacobian of the full 12-state model it is
+    built on, at the same trim, after the change of variables y = phi(x) of the view
+    (V = |(U, W)|, alpha = atan(W/U), h = h0 - Z_E): A = Dphi F Dphi^-1 (U, W are steady at
+    a trim, so the second derivative of phi does not enter). The lateral-longitudinal blocks
+    of F vanish there: the symmetric motion is invariant. The elevator and thrust columns
+    likewise."""
+    fc = load_aircraft(ac).condition(cid)
+    model = LongitudinalModel.from_condition(fc, density=density)
+    tr = model.trim()
+    full = model.full
+    x12, u4, _ = full.trim()
+    F, G = full.jacobians(x12, u4)
+    assert np.abs(F[:6, 6:]).max() < 1e-12 and np.abs(F[6:, :6]).max() < 1e-12
+    U, W = x12[0], x12[1]
+    V = math.hypot(U, W)
+    assert V == pytest.approx(tr.V, rel=1e-14) and math.atan2(W, U) == pytest.approx(tr.alpha, rel=1e-12)
+    # rows: (V, alpha, q, theta, h, x_E); columns: (U, W, Q, X_E, Z_E, Theta) (order 16.84)
+    D = np.zeros((6, 6))
+    D[0, :2] = U / V, W / V
+    D[1, :2] = -W / V**2, U / V**2
+    D[2, 2] = D[3, 5] = D[5, 3] = 1.0
+    D[4, 4] = -1.0
+    A_full = D @ F[:6, :6] @ np.linalg.inv(D)
+    B_full = D @ G[:6, [1, 0]]  # (delta_e, T): delta_T is the thrust in newtons (Tmax = 1 N)
+    A, B = model.jacobian(tr)
+    scale = np.abs(A_full) + 1e-4 * np.abs(A_full).max()  # floor: the differencing error of x_E'
+    assert np.max(np.abs(A - A_full) / scale) < 1e-6
+    for k in range(2):  # each input column on its own scale (rad, N)
+        assert np.allclose(B[:, k], B_full[:, k], rtol=1e-6, atol=1e-9 * np.abs(B_full[:, k]).max())
+    if density == "constant":
+        assert np.all(A[:, 4] == 0.0)

@@ -1,7 +1,10 @@
-"""A nonlinear longitudinal (3-DoF) model of an aircraft: trim, Jacobian, time histories.
+"""The nonlinear longitudinal (3-DoF) view of the aircraft model: trim, Jacobian, time histories.
 
-This is the symmetric part of the rigid-body equations 16.1 (no sideslip, roll or yaw),
-written in wind axes, with the state
+The package has one set of nonlinear equations of motion and one trim: the 12-state rigid
+body of :mod:`smallpert.symbolic.jacobian` (:class:`~smallpert.symbolic.jacobian.RigidBodyModel`,
+:meth:`~smallpert.symbolic.jacobian.RigidBodyModel.trim`). :class:`LongitudinalModel` is a
+thin view of it restricted to the symmetric motion (no sideslip, roll or yaw: the lateral
+states zero, where they stay), written in wind axes, with the state
 
     x = (V, alpha, q, theta, h, x_E)
 
@@ -32,24 +35,25 @@ the reference condition is a trim at alpha = 0, delta_e = 0. (``cl0="weight"`` t
 C_L0 = m g cos(Gamma0) / (qbar0 S) instead, so that the weight is balanced exactly at
 alpha = 0.) Coefficients a file omits (C_D_q, C_D_alphadot, C_D_de) are zero.
 
-Because C_L and C_M contain alpha', the alpha equation is solved for alpha' first
-(the mass-matrix form 16.88-16.91 in miniature: m V + qbar S C_L_alphadot cbar/(2V)
-multiplies alpha', the counterpart of m - Z_wdot).
+Because C_L, C_D and C_M contain alpha', the equations are implicit; the full model
+solves its mass matrix (16.88-16.91; in wind axes m V + qbar S C_L_alphadot cbar/(2V)
+multiplies alpha', the counterpart of m - Z_wdot) for the rates.
 
 The thrust follows the aircraft's thrust law 16.79 at constant density:
 T_eff = T (V / U0)^(2 + eta); eta = -2 (constant thrust) makes it independent of speed.
 The density and the speed of sound follow the ISA with the altitude (``density="isa"``;
-troposphere and lower stratosphere, geopotential altitude, :func:`smallpert.atmosphere.isa_fast`)
+the closed form of the ISA layer of the reference altitude, :func:`smallpert.atmosphere.isa_layer`)
 or stay at the reference values (``density="constant"``, what the linear model 16.147
 assumes, 16.71 dropping z_E).
 
-The package has a second nonlinear model, the 12-state rigid body of
-:mod:`smallpert.symbolic.jacobian` (body axes, exact symbolic Jacobians, chapters 16.2-16.5);
-the two share the ISA, :func:`central_differences` and :func:`integrate`, and the tests
-check that their Jacobians agree. This one is kept for Exercise 16.5 because it states
-the thrust in newtons at constant density and uses the speed of sound of the ISA layer,
-choices the 12-state model (thrust 16.76 proportional to the dynamic pressure, a0
-constant) does not make.
+How the view maps onto the 12-state model: U = V cos(alpha), W = V sin(alpha), Q = q,
+Theta = theta, X_E = x_E, Z_E = h0 - h; V' = (U U' + W W')/V, alpha' = (U W' - W U')/V^2.
+The options of the full model it uses: ``cl0`` as here, ``thrust_density="reference"``
+with ``Tmax`` = 1 N (the throttle is the thrust in newtons, 16.79 at constant density),
+and with ``density="isa"`` also ``speed_of_sound="isa"`` (a(h) of the ISA layer; the
+full model's density and speed of sound follow the ISA layer of the reference altitude,
+which is the ISA itself as long as the flight stays in that layer). :func:`central_differences`
+and :func:`integrate` here are the ones the full model uses too.
 
 The linearization of these equations at a trim is the longitudinal model 16.147b-c in
 the state (V, alpha, q, theta) instead of (u, w, q, theta): at a trim in the stability axes
@@ -63,7 +67,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .atmosphere import isa_fast
 from .data import THRUST_LAWS, FlightCondition
 from .errors import ModelError
 from .validate import choice
@@ -77,8 +80,8 @@ INPUTS = ("delta_e", "thrust")
 
 def central_differences(f, x, u, dx, du):
     """Central-difference Jacobians (df/dx, df/du) of ``f(x, u)`` at (x, u), with the
-    steps ``dx`` (one per state) and ``du`` (one per input). Both nonlinear models of the
-    package linearize (or check their symbolic Jacobians) with it."""
+    steps ``dx`` (one per state) and ``du`` (one per input). The longitudinal view
+    linearizes, and the 12-state model checks its symbolic Jacobians, with it."""
     x, u = np.asarray(x, dtype=float), np.asarray(u, dtype=float)
 
     def column(j, steps, of_x):
@@ -191,7 +194,9 @@ class Response:
 
 @dataclass(frozen=True)
 class LongitudinalModel:
-    """The nonlinear longitudinal model of one flight condition (see the module docstring).
+    """The nonlinear longitudinal model of one flight condition: a view of the 12-state
+    rigid body :class:`smallpert.symbolic.jacobian.RigidBodyModel` in symmetric flight, in
+    wind axes (see the module docstring).
 
     >>> from smallpert.data import load_aircraft        # doctest: +SKIP
     >>> model = LongitudinalModel.from_condition(load_aircraft("b747").condition("2"))  # doctest: +SKIP
@@ -200,7 +205,7 @@ class LongitudinalModel:
     """
 
     fc: FlightCondition
-    coefficients: dict = field(repr=False)
+    full: object = field(repr=False)  # the RigidBodyModel, thrust in newtons (Tmax = 1 N)
     eta: int
     density: str
     cl0: str
@@ -208,90 +213,43 @@ class LongitudinalModel:
     @classmethod
     def from_condition(cls, fc: FlightCondition, *, density: str = "isa", cl0: str = "data",
                        thrust_law: str | None = None) -> "LongitudinalModel":
+        from .symbolic.jacobian import model_for
+
         choice("density", density, ("isa", "constant"))
         choice("cl0", cl0, ("data", "weight"))
         law = choice("thrust_law", thrust_law or fc.thrust_law, sorted(THRUST_LAWS))
-        get = lambda k: float(fc.coefficients.get(k, 0.0))  # noqa: E731 omitted -> 0
-        c = {}
-        for axis in ("L", "D", "M"):
-            for s in ("alpha", "q", "alphadot", "M", "de"):
-                c[f"C{axis}_{s}"] = get(f"C{axis}_{s}")
-        for k in ("CL_alpha", "CM_alpha", "CM_q", "CM_de", "CL_de"):
-            fc.coefficient(k)  # these must be in the file: a clear DataError otherwise
-        c["CL0"] = (fc.m * fc.g * math.cos(fc.gamma0) / (fc.qbar * fc.S) if cl0 == "weight"
-                    else fc.coefficient("CL"))
-        c["CD0"] = fc.coefficient("CD")
-        return cls(fc=fc, coefficients=c, eta=THRUST_LAWS[law], density=density, cl0=cl0)
+        full = model_for(fc, Tmax=1.0, thrust_law=law, density=density, cl0=cl0,
+                         thrust_density="reference",
+                         speed_of_sound="isa" if density == "isa" else "constant")
+        return cls(fc=fc, full=full, eta=THRUST_LAWS[law], density=density, cl0=cl0)
+
+    @property
+    def coefficients(self) -> dict:
+        """The parameters of the full model (coefficients C_L0, C_D0, C_L_alpha ...)."""
+        return self.full.values
 
     # --- the equations ------------------------------------------------------------------
-    def atmosphere(self, h: float) -> tuple[float, float]:
-        """(rho, a) at altitude ``h``: ISA, or the reference values for ``density="constant"``.
-        The ISA is scaled to reproduce the data file's rho0 and a0 exactly at the reference
-        altitude (they come from the same ISA, so the factors are 1 to rounding)."""
-        if self.density == "constant":
-            return self.fc.rho, self.fc.a
-        rho, a = isa_fast(h)
-        rho_ref, a_ref = isa_fast(self.fc.altitude)
-        return rho * self.fc.rho / rho_ref, a * self.fc.a / a_ref
-
     def rates(self, x, u) -> np.ndarray:
-        """x-dot = f(x, u) for x = (V, alpha, q, theta, h, x_E), u = (delta_e, T)."""
-        V, alpha, q, theta, h, _ = (float(v) for v in x)
-        de, T = float(u[0]), float(u[1])
-        fc, c = self.fc, self.coefficients
-        m, g, S, cbar = fc.m, fc.g, fc.S, fc.cbar
-        rho, a = self.atmosphere(h)
-        qS = 0.5 * rho * V * V * S
-        k = cbar / (2.0 * V)
-        dM = V / a - fc.mach
-        gamma = theta - alpha
-        T_eff = T * (V / fc.U0) ** (2 + self.eta)
-        CL = c["CL0"] + c["CL_alpha"] * alpha + c["CL_q"] * q * k + c["CL_M"] * dM + c["CL_de"] * de
-        CD = c["CD0"] + c["CD_alpha"] * alpha + c["CD_q"] * q * k + c["CD_M"] * dM + c["CD_de"] * de
-        CM = c["CM_alpha"] * alpha + c["CM_q"] * q * k + c["CM_M"] * dM + c["CM_de"] * de
-        # alpha equation, with the alpha-dot part of the lift moved to the left-hand side
-        alphadot = ((-T_eff * math.sin(alpha) - qS * CL + m * V * q + m * g * math.cos(gamma))
-                    / (m * V + qS * c["CL_alphadot"] * k))
-        D = qS * (CD + c["CD_alphadot"] * alphadot * k)
-        Vdot = (T_eff * math.cos(alpha) - D) / m - g * math.sin(gamma)
-        qdot = qS * cbar * (CM + c["CM_alphadot"] * alphadot * k) / fc.Iyy
-        return np.array([Vdot, alphadot, qdot, q, V * math.sin(gamma), V * math.cos(gamma)])
+        """x-dot = f(x, u) for x = (V, alpha, q, theta, h, x_E), u = (delta_e, T): the
+        symmetric rates of the full model (:meth:`RigidBodyModel.symmetric_rates`) at
+        U = V cos(alpha), W = V sin(alpha), Z_E = h0 - h, transformed to wind axes."""
+        V, alpha, q, theta, h, xE = (float(v) for v in x)
+        U, W = V * math.cos(alpha), V * math.sin(alpha)
+        Ud, Wd, qd, xEd, zEd, thd = self.full.symmetric_rates(
+            (U, W, q, xE, self.fc.altitude - h, theta), (float(u[1]), float(u[0])))
+        return np.array([(U * Ud + W * Wd) / V, (U * Wd - W * Ud) / (V * V), qd, thd, -zEd, xEd])
 
     # --- trim ---------------------------------------------------------------------------
     def trim(self, V: float | None = None, h: float | None = None, gamma: float | None = None,
              tol: float = 1e-12) -> Trim:
         """Steady straight flight at airspeed ``V``, altitude ``h`` and flight-path angle
-        ``gamma`` (defaults: the reference condition's U0, altitude and Gamma0): solve
-        V' = alpha' = q' = 0 with q = 0 and theta = gamma + alpha for alpha, delta_e and
-        the thrust T (``scipy.optimize.root``). Raises :class:`ModelError` if it fails."""
-        from scipy.optimize import root
-
-        fc = self.fc
-        V = fc.U0 if V is None else float(V)
-        h = fc.altitude if h is None else float(h)
-        gamma = fc.gamma0 if gamma is None else float(gamma)
-        W = fc.m * fc.g
-
-        def state(z):
-            alpha, de, tau = z
-            return np.array([V, alpha, 0.0, gamma + alpha, h, 0.0]), np.array([de, tau * W])
-
-        def residual(z):
-            x, u = state(z)
-            r = self.rates(x, u)
-            return np.array([r[0] / fc.g, r[1], r[2]])  # V' in g, alpha' and q' in rad/s, rad/s^2
-
-        tau0 = (0.5 * fc.rho * V**2 * fc.S * fc.coefficient("CD") + W * math.sin(gamma)) / W
-        sol = root(residual, np.array([0.0, 0.0, tau0]), method="hybr", tol=tol)
-        x, u = state(sol.x)
-        res = float(np.max(np.abs(residual(sol.x))))
-        if not sol.success or res > 1e-9:
-            raise ModelError(f"trim failed at V = {V:g} m/s, h = {h:g} m, gamma = {gamma:g} rad: "
-                             f"{sol.message} (residual {res:.2e})")
-        if abs(x[1]) > math.radians(30.0):
-            raise ModelError(f"trim at alpha = {math.degrees(x[1]):.1f} deg: outside the linear "
-                             "aerodynamics the model assumes")
-        return Trim(x=x, u=u, residual=res)
+        ``gamma`` (defaults: the reference condition's U0, altitude and Gamma0): the trim of
+        the full model (:meth:`RigidBodyModel.trim`: V' = alpha' = q' = 0 with q = 0 and
+        theta = gamma + alpha solved for alpha, delta_e and the thrust T), in wind axes.
+        Raises :class:`ModelError` if it fails."""
+        x12, u4, res = self.full.trim(V, h, gamma, tol)
+        x = _symmetric_to_wind(x12, self.fc.altitude)
+        return Trim(x=x, u=np.array([u4[1], u4[0]]), residual=res)
 
     # --- linearization ------------------------------------------------------------------
     def jacobian(self, trim: Trim, rel_step: float = 1e-6):
@@ -335,6 +293,12 @@ class LongitudinalModel:
                             breakpoints=breakpoints, scale=scale, rtol=rtol, atol=atol, method=method)
         u = np.array([[trim.delta_e + de(t) for t in t_eval], [trim.thrust + dT(t) for t in t_eval]])
         return Response(t=t_eval, x=x, u=u, nfev=nfev)
+
+
+def _symmetric_to_wind(x12, h0: float) -> np.ndarray:
+    """(V, alpha, q, theta, h, x_E) of a 12-state vector (order 16.84) in symmetric flight."""
+    U, W, Q, XE, ZE, TH = (float(v) for v in x12[:6])
+    return np.array([math.hypot(U, W), math.atan2(W, U), Q, TH, h0 - ZE, XE])
 
 
 def perturbation_map(V0: float) -> np.ndarray:
