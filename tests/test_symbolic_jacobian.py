@@ -7,6 +7,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from smallpert.data import load_aircraft
+from smallpert.errors import ModelError
 from smallpert.symbolic.jacobian import model_for
 
 
@@ -97,7 +98,16 @@ def test_height_coupling_follows_the_isa_density_gradient(cid):
 
 
 def test_bad_density_is_a_model_error():
-    from smallpert.errors import ModelError
 
     with pytest.raises(ModelError, match="density"):
         model_for(load_aircraft("b747").condition("2"), density="exponential")
+
+
+def test_constant_atmosphere_needs_no_isa_layer(b747):
+    """With constant density and speed of sound the model uses no ISA layer, so a condition
+    above the closed-form layers (20 km) still forms; the ISA options refuse it, naming the range."""
+    fc = b747.condition("9").with_values(altitude=25000.0)
+    assert model_for(fc, density="constant").trim_residual < 1e-9
+    for options in ({"density": "isa"}, {"density": "constant", "speed_of_sound": "isa"}):
+        with pytest.raises(ModelError, match="outside the closed-form ISA range"):
+            model_for(fc, **options)

@@ -151,18 +151,20 @@ def _values(fc, Tmax: float, eta: int, density: str, cl0: str = "weight",
            else fc.coefficient("CL"))
     CD0 = fc.coefficient("CD") if cl0 == "data" else get("CD")
     kV = Tmax / (qbar0 * fc.S * fc.U0**eta)  # T = Tmax at delta_T = 1 and |V| = U0
-    layer = isa_layer(fc.altitude)
-    T_h0 = layer.T_base + layer.lapse * (fc.altitude - layer.base)
-    isa = density == "isa"
-    kT = layer.lapse / T_h0 if isa else 0.0
-    kx = G0 / (R_AIR * T_h0) if isa and not layer.lapse else 0.0
+    isa, isa_a = density == "isa", speed_of_sound == "isa"
+    kT = kx = ka = nh = 0.0  # constant density and speed of sound: no ISA layer needed (nor its 20 km limit)
+    if isa or isa_a:
+        layer = isa_layer(fc.altitude)
+        T_h0 = layer.T_base + layer.lapse * (fc.altitude - layer.base)
+        nh = layer.exponent
+        kT = layer.lapse / T_h0 if isa else 0.0
+        kx = G0 / (R_AIR * T_h0) if isa and not layer.lapse else 0.0
+        ka = layer.lapse / T_h0 if isa_a else 0.0
     local = thrust_density == "local"
     vals = {"m": fc.m, "g": fc.g, "Ixx": fc.require("Ixx"), "Iyy": fc.Iyy, "Izz": fc.require("Izz"),
             "Ixz": fc.require("Ixz"), "S": fc.S, "cbar": fc.cbar, "b": fc.require("b"), "rho": fc.rho,
             "a0": fc.a, "M0": fc.mach, "CL0": CL0, "CD0": CD0, "kV": kV, "de0": 0.0,
-            "kT": kT, "nh": layer.exponent, "kx": kx,
-            "kTt": kT if local else 0.0, "kxt": kx if local else 0.0,
-            "ka": layer.lapse / T_h0 if speed_of_sound == "isa" else 0.0}
+            "kT": kT, "nh": nh, "kx": kx, "kTt": kT if local else 0.0, "kxt": kx if local else 0.0, "ka": ka}
     vals.update({k: get(k) for k in COEFF_NAMES})
     return vals
 
