@@ -73,9 +73,11 @@ def test_bad_file_through_a_real_process(tmp_path):
 def test_reader_gone_ends_quietly():
     """`python -m smallpert modes b747 | head`: the reader closing its end of the pipe ends the
     output with SIGPIPE's status and no traceback (here the reader closes before any output,
-    so the very first write fails)."""
-    proc = subprocess.Popen([sys.executable, "-m", "smallpert", "modes", "b747", "--axis", "lat"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    proc.stdout.close()
-    err = proc.stderr.read().decode()
-    assert proc.wait(timeout=60) == 141 and err == ""
+    so the very first write fails); an error object on stdout (--json) keeps status 2."""
+    for argv, status, stderr in ((["b747", "--axis", "lat"], 141, ""),
+                                 (["b747", "--axis", "up", "--json"], 2, "smallpert: error: argument --axis")):
+        proc = subprocess.Popen([sys.executable, "-m", "smallpert", "modes", *argv],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        proc.stdout.close()
+        err = proc.stderr.read().decode()
+        assert proc.wait(timeout=60) == status and err.startswith(stderr) and "Traceback" not in err, err

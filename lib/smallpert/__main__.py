@@ -97,7 +97,7 @@ def _fail(exc, as_json: bool) -> int:
     print(f"smallpert: error: {message}", file=sys.stderr)
     if as_json:
         where = {k: getattr(exc, k, None) for k in ("file", "condition", "field")}
-        print(json.dumps({"error": {"message": message, **where}}, indent=2))
+        _emit(json.dumps({"error": {"message": message, **where}}, indent=2))  # still status 2
     return 2
 
 
