@@ -33,15 +33,15 @@ def modes_moved(cid, table, key, delta):
 def rounding_bound(cid) -> dict:
     """For each mode quantity, the first-order bound of what the rounding of every printed
     input (half a unit of its last digit: flight condition, derivatives) can move it:
-    sum over inputs of |central difference over +-rounding| / 2."""
+    sum over inputs of |change when the input moves by its rounding|."""
     raw = load_printed(cr2144.FILE)
-    bound = dict.fromkeys(cr2144.report_modes(cid), 0.0)
+    nominal = cr2144.report_modes(cid)
+    bound = dict.fromkeys(nominal, 0.0)
     for table in ("conditions", "longitudinal", "lateral"):
         for key, text in raw[table][cid].items():
-            tol = printed_tolerance(text)
-            up, down = modes_moved(cid, table, key, tol), modes_moved(cid, table, key, -tol)
+            moved = modes_moved(cid, table, key, printed_tolerance(text))
             for q in bound:
-                bound[q] += abs(up[q] - down[q]) / 2.0
+                bound[q] += abs(moved[q] - nominal[q])
     return bound
 
 
