@@ -2,6 +2,7 @@
 
 import csv
 
+import numpy as np
 import pytest
 
 from smallpert import cr2144
@@ -17,46 +18,38 @@ from smallpert.paths import project_root
 BEYOND_ROUNDING = {("2", "phugoid_zeta"), ("5", "phugoid_zeta"), ("9", "phugoid_zeta"), ("7", "short_period_zeta")}
 
 
-def modes_moved(cid, table, key, delta):
-    """The report's modes with one printed value of Table IX-3, IX-4 or IX-8 moved by ``delta``."""
-    block = cr2144._block
-
-    def moved(t, c):
-        values = block(t, c)
-        return {**values, key: values[key] + delta} if (t, c) == (table, cid) else values
-
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(cr2144, "_block", moved)
-        return cr2144.report_modes(cid)
-
-
-def rounding_bound(cid) -> dict:
-    """For each mode quantity, the first-order bound of what the rounding of every printed
-    input (half a unit of its last digit: flight condition, derivatives) can move it:
-    sum over inputs of |change when the input moves by its rounding|."""
-    raw = load_printed(cr2144.FILE)
-    nominal = cr2144.report_modes(cid)
-    bound = dict.fromkeys(nominal, 0.0)
-    for table in ("conditions", "longitudinal", "lateral"):
-        for key, text in raw[table][cid].items():
-            moved = modes_moved(cid, table, key, printed_tolerance(text))
-            for q in bound:
-                bound[q] += abs(moved[q] - nominal[q])
-    return bound
-
-
 @pytest.mark.parametrize("cid", cr2144.CONDITIONS)
 def test_report_derivatives_reproduce_its_published_modes_within_rounding(cid):
     """Each published mode quantity (Tables IX-5, IX-9) equals the one the report's printed
     derivatives give, to within what the rounding of those derivatives and of the published
     value allows; the quantities of BEYOND_ROUNDING really lie outside (the list is not slack)."""
-    raw = load_printed(cr2144.FILE)
-    pub, own, bound = cr2144.published(cid), cr2144.report_modes(cid), rounding_bound(cid)
-    assert set(pub) == set(own)
+    pub, own, bound = cr2144.published(cid), cr2144.report_modes(cid), cr2144.rounding_bound(cid)
+    assert set(pub) == set(own) == set(bound)
     for q in pub:
-        allowed = bound[q] + printed_tolerance(raw["modes"][cid][q])
-        within = abs(own[q] - pub[q]) <= allowed
-        assert within != ((cid, q) in BEYOND_ROUNDING), (cid, q, own[q], pub[q], allowed)
+        within = abs(own[q] - pub[q]) <= bound[q]
+        assert within != ((cid, q) in BEYOND_ROUNDING), (cid, q, own[q], pub[q], bound[q])
+
+
+@pytest.mark.parametrize("cid", ["2", "7"])
+def test_rounding_bound_covers_random_roundings(cid):
+    """The first-order bound against the thing it bounds: the report's printed inputs moved at
+    random within their rounding (fixed seed) never move a mode quantity by more than the
+    bound (less the published value's own rounding), give or take 10 % for second-order terms."""
+    raw, rng = load_printed(cr2144.FILE), np.random.default_rng(7)
+    own, bound = cr2144.report_modes(cid), cr2144.rounding_bound(cid)
+    block = cr2144._block
+    for _ in range(40):
+        def moved(table, c):
+            values = block(table, c)
+            if table == "modes" or c != cid:
+                return values
+            return {k: v + rng.uniform(-1, 1) * printed_tolerance(raw[table][c][k]) for k, v in values.items()}
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(cr2144, "_block", moved)
+            sample = cr2144.report_modes(cid)
+        for q in own:
+            inputs_only = bound[q] - printed_tolerance(raw["modes"][cid][q])
+            assert abs(sample[q] - own[q]) <= 1.1 * inputs_only, (cid, q)
 
 
 def test_zwdot_sign_matters():

@@ -11,13 +11,13 @@ from __future__ import annotations
 import numpy as np
 
 from . import axes
-from .data import load_printed, printed_value
+from .data import load_printed, printed_tolerance, printed_value
 from .derivatives import primed_pair, unprimed_pair
 from .errors import DataError
 from .modes import characteristics
 
 __all__ = ["CONDITIONS", "G_FT", "condition", "published", "report_longitudinal", "report_lateral",
-           "report_modes", "lateral_in_stability_axes"]
+           "report_modes", "rounding_bound", "lateral_in_stability_axes"]
 
 CONDITIONS = ("2", "5", "7", "9", "10")
 G_FT = 32.174  # ft/s^2
@@ -42,9 +42,12 @@ def published(cid: str) -> dict[str, float]:
     return _block("modes", cid)
 
 
-def report_longitudinal(cid: str) -> np.ndarray:
-    """The report's body-axis A matrix (u, w, q, theta) from Table IX-4, its own Z_wdot sign."""
-    c, d = condition(cid), _block("longitudinal", cid)
+def _inputs(cid: str) -> dict[str, dict[str, float]]:
+    """The printed inputs of the report's matrices: Tables IX-3, IX-4 and IX-8 of ``cid``."""
+    return {table: _block(table, cid) for table in ("conditions", "longitudinal", "lateral")}
+
+
+def _longitudinal(c: dict, d: dict) -> np.ndarray:
     a = np.radians(c["alpha"])
     U0, W0, g = c["V"] * np.cos(a), c["V"] * np.sin(a), G_FT
     den = 1.0 - d["Zwd"]
@@ -53,13 +56,21 @@ def report_longitudinal(cid: str) -> np.ndarray:
                      np.array([d["Mu"], d["Mw"], d["Mq"], 0.0]) + d["Mwd"] * z, [0.0, 0.0, 1.0, 0.0]])
 
 
-def report_lateral(cid: str) -> np.ndarray:
-    """The report's body-axis A matrix (beta, p, r, phi) from Table IX-8 (primed L, N)."""
-    c, d = condition(cid), _block("lateral", cid)
+def _lateral(c: dict, d: dict) -> np.ndarray:
     a, V = np.radians(c["alpha"]), c["V"]
     return np.array([[d["Yv"], np.sin(a), -np.cos(a), G_FT * np.cos(a) / V],
                      [d["Lb"], d["Lp"], d["Lr"], 0.0], [d["Nb"], d["Np"], d["Nr"], 0.0],
                      [0.0, 1.0, np.tan(a), 0.0]])
+
+
+def report_longitudinal(cid: str) -> np.ndarray:
+    """The report's body-axis A matrix (u, w, q, theta) from Table IX-4, its own Z_wdot sign."""
+    return _longitudinal(condition(cid), _block("longitudinal", cid))
+
+
+def report_lateral(cid: str) -> np.ndarray:
+    """The report's body-axis A matrix (beta, p, r, phi) from Table IX-8 (primed L, N)."""
+    return _lateral(condition(cid), _block("lateral", cid))
 
 
 def _pairs_and_reals(A):
@@ -71,13 +82,33 @@ def _pairs_and_reals(A):
     return [(m["zeta"], m["omega_n"]) for m in modes], [-r for r in reals]
 
 
-def report_modes(cid: str) -> dict[str, float]:
-    """The modes of the report's matrices, keyed like :func:`published`."""
-    (ph, sp), _ = _pairs_and_reals(report_longitudinal(cid))
-    (dr,), (spiral, roll) = _pairs_and_reals(report_lateral(cid))
+def _modes(inputs: dict) -> dict[str, float]:
+    (ph, sp), _ = _pairs_and_reals(_longitudinal(inputs["conditions"], inputs["longitudinal"]))
+    (dr,), (spiral, roll) = _pairs_and_reals(_lateral(inputs["conditions"], inputs["lateral"]))
     return {"phugoid_zeta": ph[0], "phugoid_omega": ph[1], "short_period_zeta": sp[0],
             "short_period_omega": sp[1], "spiral_inv_T": spiral, "roll_inv_T": roll,
             "dutch_roll_zeta": dr[0], "dutch_roll_omega": dr[1]}
+
+
+def report_modes(cid: str) -> dict[str, float]:
+    """The modes of the report's matrices, keyed like :func:`published`."""
+    return _modes(_inputs(cid))
+
+
+def rounding_bound(cid: str) -> dict[str, float]:
+    """How far rounding can separate :func:`report_modes` from :func:`published`, to first
+    order: the rounding of the published value (half a unit of its last digit) plus the sum,
+    over every input of Tables IX-3, IX-4 and IX-8 (flight condition and derivatives), of the
+    change of the computed value when that input moves by half a unit of its last digit."""
+    raw, inputs = load_printed(FILE), _inputs(cid)
+    nominal = _modes(inputs)
+    bound = {q: printed_tolerance(raw["modes"][cid][q]) for q in nominal}
+    for table, values in inputs.items():
+        for key, value in values.items():
+            moved = _modes({**inputs, table: {**values, key: value + printed_tolerance(raw[table][cid][key])}})
+            for q in bound:
+                bound[q] += abs(moved[q] - nominal[q])
+    return bound
 
 
 def lateral_in_stability_axes(cid: str) -> dict[str, float]:
