@@ -160,6 +160,7 @@ def equilibrium_gimbal():
     return rb.gimbal_rhs().subs({t: REF[t] for t in (rb.P, rb.Q, rb.R, rb.Phi, rb.Theta)})
 
 
+@cached
 def equilibrium_navigation(condition=HEADING_NORTH):
     """16.10d: navigation rates of the reference (Psi0 = 0 by default, as the text takes)."""
     sub = {t: REF[t] for t in (rb.U, rb.V, rb.W, rb.Phi, rb.Theta, rb.Psi)}

@@ -21,6 +21,8 @@ import functools
 
 import sympy as sp
 
+from .cache import cached
+
 __all__ = [
     "m", "g", "Ixx", "Iyy", "Izz", "Ixz", "inertia_matrix",
     "U", "V", "W", "P", "Q", "R", "X_E", "Y_E", "Z_E", "Phi", "Theta", "Psi",
@@ -144,9 +146,14 @@ def gimbal_matrix(phi=Phi, theta=Theta) -> sp.Matrix:
 
 @functools.lru_cache(maxsize=None)
 def gimbal_rhs() -> sp.ImmutableMatrix:
-    """16.1c: {Phidot, Thetadot, Psidot} = [G]^-1 {P, Q, R} (computed once per process)."""
-    Gm = gimbal_matrix()
-    return sp.ImmutableMatrix(sp.simplify(Gm.inv() * sp.Matrix([P, Q, R])))
+    """16.1c: {Phidot, Thetadot, Psidot} = [G]^-1 {P, Q, R} (derived once, then read from
+    the derivation cache, :mod:`smallpert.symbolic.cache`)."""
+    return sp.ImmutableMatrix(_gimbal_rhs())
+
+
+@cached
+def _gimbal_rhs() -> sp.Matrix:
+    return sp.simplify(gimbal_matrix().inv() * sp.Matrix([P, Q, R]))
 
 
 def navigation_rhs() -> sp.Matrix:
