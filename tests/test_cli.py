@@ -81,3 +81,8 @@ def test_reader_gone_ends_quietly():
         proc.stdout.close()
         err = proc.stderr.read().decode()
         assert proc.wait(timeout=60) == status and err.startswith(stderr) and "Traceback" not in err, err
+    # the reader of stderr gone too: still status 2, nothing raised
+    proc = subprocess.Popen([sys.executable, "-m", "smallpert", "modes", "b747", "--axis", "up", "--json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close(), proc.stderr.close()
+    assert proc.wait(timeout=60) == 2

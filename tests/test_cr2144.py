@@ -11,45 +11,37 @@ from smallpert.errors import DataError
 from smallpert.units import SLUG_FT2
 from smallpert.paths import project_root
 
-# The published modes the report's own printed derivatives do NOT reproduce within their
-# rounding (beyond the first-order bound below): the report computed its modes from its
-# simulator model (Boeing D6-30643), not from these three-figure derivatives. 9 % of the
-# phugoid damping at condition 2 is the largest such gap.
-BEYOND_ROUNDING = {("2", "phugoid_zeta"), ("5", "phugoid_zeta"), ("9", "phugoid_zeta"), ("7", "short_period_zeta")}
-
-
 @pytest.mark.parametrize("cid", cr2144.CONDITIONS)
 def test_report_derivatives_reproduce_its_published_modes_within_rounding(cid):
     """Each published mode quantity (Tables IX-5, IX-9) equals the one the report's printed
     derivatives give, to within what the rounding of those derivatives and of the published
-    value allows; the quantities of BEYOND_ROUNDING really lie outside (the list is not slack)."""
+    value allows; the quantities of cr2144.BEYOND_ROUNDING really lie outside (the list, which
+    chapter 16.8A prints, is not slack)."""
     pub, own, bound = cr2144.published(cid), cr2144.report_modes(cid), cr2144.rounding_bound(cid)
     assert set(pub) == set(own) == set(bound)
     for q in pub:
         within = abs(own[q] - pub[q]) <= bound[q]
-        assert within != ((cid, q) in BEYOND_ROUNDING), (cid, q, own[q], pub[q], bound[q])
+        assert within != ((cid, q) in cr2144.BEYOND_ROUNDING), (cid, q, own[q], pub[q], bound[q])
 
 
-@pytest.mark.parametrize("cid", ["2", "7"])
-def test_rounding_bound_covers_random_roundings(cid):
-    """The first-order bound against the thing it bounds: the report's printed inputs moved at
-    random within their rounding (fixed seed) never move a mode quantity by more than the
-    bound (less the published value's own rounding), give or take 10 % for second-order terms."""
-    raw, rng = load_printed(cr2144.FILE), np.random.default_rng(7)
-    own, bound = cr2144.report_modes(cid), cr2144.rounding_bound(cid)
-    block = cr2144._block
-    for _ in range(40):
-        def moved(table, c):
-            values = block(table, c)
-            if table == "modes" or c != cid:
-                return values
-            return {k: v + rng.uniform(-1, 1) * printed_tolerance(raw[table][c][k]) for k, v in values.items()}
-        with pytest.MonkeyPatch.context() as mp:
-            mp.setattr(cr2144, "_block", moved)
-            sample = cr2144.report_modes(cid)
-        for q in own:
-            inputs_only = bound[q] - printed_tolerance(raw["modes"][cid][q])
-            assert abs(sample[q] - own[q]) <= 1.1 * inputs_only, (cid, q)
+@pytest.mark.parametrize("cid", cr2144.CONDITIONS)
+def test_rounding_bound_is_reached_at_the_worst_corner(cid):
+    """The first-order bound against the thing it bounds: every printed input moved at once by
+    its rounding, each in the direction that moves the quantity the same way, changes each
+    mode quantity by the bound's input part to within second-order terms (here 0.95-1.13 of
+    it; 0.8-1.25 allowed). A bound too small or too large fails."""
+    raw, inputs = load_printed(cr2144.FILE), cr2144.report_inputs(cid)
+    own, bound = cr2144.modes_from_inputs(inputs), cr2144.rounding_bound(cid)
+    steps = {(t, k): printed_tolerance(raw[t][cid][k]) for t, values in inputs.items() for k in values}
+    single = {tk: cr2144.modes_from_inputs({**inputs, tk[0]: {**inputs[tk[0]], tk[1]: inputs[tk[0]][tk[1]] + step}})
+              for tk, step in steps.items()}
+    for q in own:
+        corner = {t: dict(values) for t, values in inputs.items()}
+        for (t, k), step in steps.items():
+            corner[t][k] += np.sign(single[t, k][q] - own[q]) * step
+        change = abs(cr2144.modes_from_inputs(corner)[q] - own[q])
+        first_order = bound[q] - printed_tolerance(raw["modes"][cid][q])
+        assert 0.8 * first_order <= change <= 1.25 * first_order, (cid, q, change, first_order)
 
 
 def test_zwdot_sign_matters():

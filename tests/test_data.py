@@ -233,8 +233,9 @@ def test_the_parse_cache_knows_where_the_data_folder_is(tmp_path, monkeypatch):
 
 def test_customary_unit_factors_agree_with_pint():
     """smallpert.units' exact factors for the sources' feet and slugs, against pint's definitions."""
-    from smallpert.units import FT, SLUG, SLUG_FT2, ureg
+    from smallpert.units import FT, LBF, SLUG, SLUG_FT2, ureg
 
     assert FT == pytest.approx(ureg("ft").to("m").magnitude, rel=1e-15)
+    assert LBF == pytest.approx(ureg("lbf").to("N").magnitude, rel=1e-14)
     assert SLUG == pytest.approx(ureg("slug").to("kg").magnitude, rel=1e-14)
     assert SLUG_FT2 == pytest.approx(ureg("slug*ft**2").to("kg*m**2").magnitude, rel=1e-14)

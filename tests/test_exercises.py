@@ -12,7 +12,7 @@ from scipy import signal
 from smallpert import approximations as approx
 from smallpert import responses
 from smallpert.analysis import lateral_analysis, longitudinal_analysis
-from smallpert.atmosphere import isa_fast
+from smallpert.atmosphere import isa
 from smallpert.compare import agrees
 from smallpert.data import load_aircraft, load_printed
 from smallpert.derivatives import longitudinal_derivatives
@@ -115,8 +115,8 @@ def test_density_gradient_stiffens_the_phugoid_as_lanchester_predicts(ac, cid):
         return ev[np.argmin(np.abs(ev))]
 
     h = fc.altitude
-    rho = isa_fast(h)[0]
-    k = -(isa_fast(h + 1.0)[0] - isa_fast(h - 1.0)[0]) / 2.0 / rho
+    rho = isa(h).density  # ambiance's ISA, independent of the model's closed form
+    k = -(isa(h + 1.0).density - isa(h - 1.0).density) / 2.0 / rho
     predicted = fc.U0**2 * k / (2.0 * fc.g)
     observed = (abs(phugoid(A6[:5, :5])) / abs(phugoid(A6[:4, :4]))) ** 2 - 1.0
     assert observed == pytest.approx(predicted, rel=0.05)

@@ -24,8 +24,8 @@ from smallpert.errors import DataError, ModeIdentificationError
 from smallpert.models import (lateral_hybrid, lateral_matrices, lateral_matrices_6, lateral_system,
                               lateral_transform)
 from smallpert.modes import lateral_modes, modes_by_name, normalized_eigenvector
+from smallpert.units import SLUG_FT2
 
-SLUGFT2 = 1.3558179483314004  # kg m^2 per slug ft^2
 
 
 @pytest.fixture(scope="module")
@@ -343,7 +343,7 @@ def test_table_16_11_inertias_against_one_body_tensor(b747):
     body tensor rotated by each alpha_B. I_xz is (within the printed 0.01e6 slug ft^2);
     I_xx and I_zz of conditions 9 and 10 are not (they repeat condition 7's)."""
     fit = fit_body_inertia([b747.condition(c) for c in ("5", "7", "9", "10")])
-    tol = 0.005e6 * SLUGFT2
+    tol = 0.005e6 * SLUG_FT2
     res = dict(zip(fit.conditions, fit.residuals, strict=True))
     assert all(abs(r[2]) <= tol for r in fit.residuals)
     assert abs(res["5"][0]) <= tol

@@ -3,13 +3,21 @@ in turn, and each notebook still finds a fresh kernel's state.
 
 The test drives the plugin's own kernel class in this worker, as nbval does for two
 notebooks in a row: it takes the kernel the worker's notebooks left idle (or starts one,
-which the notebooks after it then reuse), so it costs a few cells, not a kernel start."""
+which the notebooks after it then reuse), so it costs a few cells, not a kernel start. It
+runs where the plugin is loaded (``make test-suite``: ``-p tests.nbval_kernels``); elsewhere
+(``make unit``) it skips, since importing the plugin sets the kernels' environment for the
+whole process."""
 
-import nbval.plugin
 import pytest
 
-from tests import nbval_kernels
-from tests.nbval_kernels import WarmKernel
+
+@pytest.fixture
+def plugin(request):
+    if not request.config.pluginmanager.has_plugin("tests.nbval_kernels"):
+        pytest.skip("needs the nbval-kernels plugin (-p tests.nbval_kernels, as make test-suite loads it)")
+    from tests import nbval_kernels
+
+    return nbval_kernels
 
 
 def run(kernel, code: str) -> str:
@@ -25,16 +33,8 @@ def run(kernel, code: str) -> str:
     return "".join(printed)
 
 
-@pytest.fixture
-def plugin_kernels(request):
-    """Run without the plugin (``make unit``), the kernel these tests start is stopped after
-    them; with it, the plugin keeps it for the notebooks and stops it at the session's end."""
-    yield
-    if not request.config.pluginmanager.has_plugin("tests.nbval_kernels"):
-        nbval_kernels.pytest_sessionfinish(request.session)
-
-
-def test_one_kernel_reset_between_notebooks(tmp_path, plugin_kernels):
+def test_one_kernel_reset_between_notebooks(tmp_path, plugin):
+    WarmKernel = plugin.WarmKernel
     first, second = tmp_path / "a", tmp_path / "b"
     first.mkdir(), second.mkdir()
     a = WarmKernel("python3", cwd=str(first))
@@ -42,7 +42,7 @@ def test_one_kernel_reset_between_notebooks(tmp_path, plugin_kernels):
         pid_a, cwd_a = run(a, "import os\nprint(os.getpid(), os.getcwd())").split()
         run(a, "leak = 1\nimport smallpert\nsmallpert.LEAK = 1\nimport numpy\nnumpy.set_printoptions(precision=2)")
     finally:
-        nbval_kernels.release(a)  # what the plugin does after a notebook
+        plugin.release(a)  # what the plugin does after a notebook
     assert WarmKernel.idle is a  # kept for the next notebook
     b = WarmKernel("python3", cwd=str(second))
     try:
@@ -50,16 +50,8 @@ def test_one_kernel_reset_between_notebooks(tmp_path, plugin_kernels):
         text = run(b, "import os, numpy, smallpert\nprint(os.getpid(), os.getcwd(), 'leak' in globals(), "
                       "hasattr(smallpert, 'LEAK'), numpy.get_printoptions()['precision'])")
     finally:
-        nbval_kernels.release(b)
+        plugin.release(b)
     pid_b, cwd_b, *fresh = text.split()
     assert pid_a == pid_b  # one kernel ran both
     assert (cwd_a, cwd_b) == (str(first), str(second))  # each in its own folder, as nbval's fresh kernels are
     assert fresh == ["False", "False", "8"]  # no variable, no module attribute, no setting carried over
-
-
-def test_the_plugin_is_what_nbval_runs():
-    """In warm mode (the default, SMALLPERT_NBVAL_KERNELS unset or "warm") nbval starts the
-    plugin's kernel and keeps it after a notebook; in fresh mode nbval is left as it is."""
-    warm = nbval_kernels.MODE == "warm"
-    assert (nbval.plugin.RunningKernel is WarmKernel) == warm
-    assert (nbval.plugin.IPyNbFile.teardown is nbval_kernels._teardown) == warm

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from smallpert import responses
-from smallpert.atmosphere import isa, isa_fast
+from smallpert.atmosphere import isa, isa_layer
 from smallpert.data import load_aircraft
 from smallpert.derivatives import longitudinal_derivatives
 from smallpert.errors import ModelError
@@ -38,12 +38,36 @@ def cond2():
     return load_aircraft("b747").condition("2")
 
 
-@pytest.mark.parametrize("h", [0.0, 1524.0, 6096.0, 11000.0, 12192.0, 15000.0, 20000.0])
-def test_isa_closed_form_matches_the_isa_tables(h):
-    rho, a = isa_fast(h)
-    ref = isa(h)
-    assert rho == pytest.approx(ref.density, rel=1e-5)
-    assert a == pytest.approx(ref.speed_of_sound, rel=1e-6)
+@pytest.mark.parametrize("ac,cid", [("b747", "2"), ("b747", "5"), ("b747", "9")])
+def test_model_atmosphere_is_the_isa_in_its_layer(ac, cid):
+    """The model's closed-form density rho0 (1 - k_T Z_E)^n exp(k_x Z_E) and speed of sound
+    a0 sqrt(1 - k_a Z_E) (its parameters, Z_E = h0 - h) against the ISA of ``ambiance`` over
+    the reference condition's layer (relative to the reference values, which the data file
+    states)."""
+    fc = load_aircraft(ac).condition(cid)
+    full = LongitudinalModel.from_condition(fc).full
+    v, (lo, hi) = full.values, full.altitudes
+    ref = isa(fc.altitude)
+    for h in np.linspace(max(lo, 0.0), hi, 7):
+        z = fc.altitude - h
+        rho = (1 - v["kT"] * z) ** v["nh"] * math.exp(v["kx"] * z)
+        a = math.sqrt(1 - v["ka"] * z)
+        assert rho == pytest.approx(isa(h).density / ref.density, rel=1e-5), h
+        assert a == pytest.approx(isa(h).speed_of_sound / ref.speed_of_sound, rel=1e-6), h
+
+
+def test_leaving_the_layer_is_refused(cond2):
+    """Outside the reference condition's ISA layer the closed form would be extrapolated:
+    a trim or a flight there is refused by name, not computed wrongly."""
+    model = LongitudinalModel.from_condition(load_aircraft("b747").condition("5"))  # 6096 m, troposphere
+    assert model.trim(h=9000.0).residual < 1e-9
+    for h in (14000.0, 50000.0):
+        with pytest.raises(ModelError, match="outside -5000..11000 m, the ISA layer"):
+            model.trim(h=h)
+    with pytest.raises(ModelError, match="ISA layer"):  # a climb that crosses 11 km
+        model.simulate(model.trim(), np.linspace(0.0, 600.0, 61), thrust=lambda s: 3e5)
+    constant = LongitudinalModel.from_condition(load_aircraft("b747").condition("5"), density="constant")
+    assert constant.trim(h=14000.0).residual < 1e-9  # a constant atmosphere holds anywhere, by assumption
 
 
 @pytest.mark.parametrize("ac,cid", CASES)
@@ -206,7 +230,7 @@ def test_integration_restarts_at_break_points(cond2):
 
 def test_bad_arguments(cond2):
     with pytest.raises(ModelError, match="closed-form ISA range"):
-        isa_fast(25000.0)
+        isa_layer(25000.0)
     with pytest.raises(ModelError):
         LongitudinalModel.from_condition(cond2, density="exponential")
     with pytest.raises(ModelError):

@@ -94,7 +94,11 @@ def _analyse(fc, axis: str):
 
 def _fail(exc, as_json: bool) -> int:
     message = str(exc)
-    print(f"smallpert: error: {message}", file=sys.stderr)
+    try:
+        print(f"smallpert: error: {message}", file=sys.stderr)
+        sys.stderr.flush()
+    except BrokenPipeError:  # nobody reads stderr any more: the exit status still says 2
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stderr.fileno())
     if as_json:
         where = {k: getattr(exc, k, None) for k in ("file", "condition", "field")}
         _emit(json.dumps({"error": {"message": message, **where}}, indent=2))  # still status 2

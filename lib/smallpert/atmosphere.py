@@ -4,12 +4,11 @@ We do not write our own: the ``ambiance`` package implements the ICAO Standard
 Atmosphere 1993 (identical to ISA below 32 km) and is tested by its authors; our own
 tests check it against published ISA table values.
 
-A nonlinear model evaluates the density at every step of an integration, where
-``ambiance`` (about 0.3 ms a call) is too slow. :func:`isa_layer` gives the constants of
-the ISA layer at an altitude, from which :func:`isa_fast` (and the symbolic model of
-:mod:`smallpert.symbolic.jacobian`) evaluate the closed form of the troposphere (constant
-lapse rate) and of the isothermal layer above it, 0-20 km; the tests check both against
-``ambiance``.
+The nonlinear model (:mod:`smallpert.symbolic.jacobian`) needs the density as a formula of
+the height, inside its symbolic equations: :func:`isa_layer` gives the constants of the ISA
+layer at an altitude (the troposphere, constant lapse rate, or the isothermal layer above
+it, 0-20 km), from which the model writes the closed form of that layer; the tests check the
+model's density against ``ambiance``.
 """
 
 from __future__ import annotations
@@ -18,9 +17,7 @@ from dataclasses import dataclass
 
 from .errors import ModelError
 
-import math
-
-__all__ = ["Atmosphere", "isa", "IsaLayer", "isa_layer", "isa_fast", "G0", "R_AIR", "GAMMA_AIR"]
+__all__ = ["Atmosphere", "isa", "IsaLayer", "isa_layer", "G0", "R_AIR", "GAMMA_AIR"]
 
 # ISA constants (ICAO Doc 7488), geopotential altitude
 G0, R_AIR, GAMMA_AIR = 9.80665, 287.05287, 1.4
@@ -65,13 +62,16 @@ def isa(altitude_m: float, *, geometric: bool = False) -> Atmosphere:
 
 @dataclass(frozen=True)
 class IsaLayer:
-    """One ISA layer: base altitude (m), base temperature (K), base pressure (Pa) and lapse
-    rate dT/dh (K/m; 0 for the isothermal layer)."""
+    """One ISA layer: base altitude (m), base temperature (K), base pressure (Pa), lapse
+    rate dT/dh (K/m; 0 for the isothermal layer), and the altitudes (m) between which its
+    closed form is the ISA (``bottom``, ``top``)."""
 
     base: float
     T_base: float
     p_base: float
     lapse: float
+    bottom: float
+    top: float
 
     @property
     def exponent(self) -> float:
@@ -85,19 +85,5 @@ def isa_layer(altitude_m: float) -> IsaLayer:
     if not (-5000.0 <= altitude_m <= 20000.0):
         raise ModelError(f"altitude {altitude_m} m is outside the closed-form ISA range -5000..20000 m")
     if altitude_m <= _H11:
-        return IsaLayer(0.0, _T0, _P0, _LAPSE)
-    return IsaLayer(_H11, _T11, _P11, 0.0)
-
-
-def isa_fast(altitude_m: float) -> tuple[float, float]:
-    """Density (kg/m^3) and speed of sound (m/s) at a geopotential altitude (m), 0-20 km,
-    in closed form (hydrostatic equilibrium of a perfect gas in the layer of
-    :func:`isa_layer`): cheap enough for every right-hand-side evaluation."""
-    L = isa_layer(altitude_m)
-    if L.lapse:
-        T = L.T_base + L.lapse * (altitude_m - L.base)
-        p = L.p_base * (T / L.T_base) ** (-G0 / (R_AIR * L.lapse))
-    else:
-        T = L.T_base
-        p = L.p_base * math.exp(-G0 * (altitude_m - L.base) / (R_AIR * T))
-    return p / (R_AIR * T), math.sqrt(GAMMA_AIR * R_AIR * T)
+        return IsaLayer(0.0, _T0, _P0, _LAPSE, -5000.0, _H11)
+    return IsaLayer(_H11, _T11, _P11, 0.0, _H11, 20000.0)

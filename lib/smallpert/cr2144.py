@@ -17,9 +17,15 @@ from .errors import DataError
 from .modes import characteristics
 
 __all__ = ["CONDITIONS", "G_FT", "condition", "published", "report_longitudinal", "report_lateral",
-           "report_modes", "rounding_bound", "lateral_in_stability_axes"]
+           "report_inputs", "modes_from_inputs", "report_modes", "rounding_bound", "BEYOND_ROUNDING",
+           "lateral_in_stability_axes"]
 
 CONDITIONS = ("2", "5", "7", "9", "10")
+# The published mode quantities (condition, quantity) that the report's own printed numbers
+# do not reproduce within their rounding (:func:`rounding_bound`), found by chapter 16.8A:
+# the report computed its modes from its simulator model, not from its three-figure tables.
+BEYOND_ROUNDING = frozenset({("2", "phugoid_zeta"), ("5", "phugoid_zeta"), ("9", "phugoid_zeta"),
+                             ("7", "short_period_zeta")})
 G_FT = 32.174  # ft/s^2
 FILE = "cr2144_b747"
 
@@ -42,7 +48,7 @@ def published(cid: str) -> dict[str, float]:
     return _block("modes", cid)
 
 
-def _inputs(cid: str) -> dict[str, dict[str, float]]:
+def report_inputs(cid: str) -> dict[str, dict[str, float]]:
     """The printed inputs of the report's matrices: Tables IX-3, IX-4 and IX-8 of ``cid``."""
     return {table: _block(table, cid) for table in ("conditions", "longitudinal", "lateral")}
 
@@ -82,7 +88,9 @@ def _pairs_and_reals(A):
     return [(m["zeta"], m["omega_n"]) for m in modes], [-r for r in reals]
 
 
-def _modes(inputs: dict) -> dict[str, float]:
+def modes_from_inputs(inputs: dict) -> dict[str, float]:
+    """The modes of the report's matrices built from ``inputs`` (as :func:`report_inputs`
+    gives them, or with some values moved), keyed like :func:`published`."""
     (ph, sp), _ = _pairs_and_reals(_longitudinal(inputs["conditions"], inputs["longitudinal"]))
     (dr,), (spiral, roll) = _pairs_and_reals(_lateral(inputs["conditions"], inputs["lateral"]))
     return {"phugoid_zeta": ph[0], "phugoid_omega": ph[1], "short_period_zeta": sp[0],
@@ -92,7 +100,7 @@ def _modes(inputs: dict) -> dict[str, float]:
 
 def report_modes(cid: str) -> dict[str, float]:
     """The modes of the report's matrices, keyed like :func:`published`."""
-    return _modes(_inputs(cid))
+    return modes_from_inputs(report_inputs(cid))
 
 
 def rounding_bound(cid: str) -> dict[str, float]:
@@ -100,12 +108,12 @@ def rounding_bound(cid: str) -> dict[str, float]:
     order: the rounding of the published value (half a unit of its last digit) plus the sum,
     over every input of Tables IX-3, IX-4 and IX-8 (flight condition and derivatives), of the
     change of the computed value when that input moves by half a unit of its last digit."""
-    raw, inputs = load_printed(FILE), _inputs(cid)
-    nominal = _modes(inputs)
+    raw, inputs = load_printed(FILE), report_inputs(cid)
+    nominal = modes_from_inputs(inputs)
     bound = {q: printed_tolerance(raw["modes"][cid][q]) for q in nominal}
     for table, values in inputs.items():
         for key, value in values.items():
-            moved = _modes({**inputs, table: {**values, key: value + printed_tolerance(raw[table][cid][key])}})
+            moved = modes_from_inputs({**inputs, table: {**values, key: value + printed_tolerance(raw[table][cid][key])}})
             for q in bound:
                 bound[q] += abs(moved[q] - nominal[q])
     return bound

@@ -234,6 +234,7 @@ class LongitudinalModel:
         symmetric rates of the full model (:meth:`RigidBodyModel.symmetric_rates`) at
         U = V cos(alpha), W = V sin(alpha), Z_E = h0 - h, transformed to wind axes."""
         V, alpha, q, theta, h, xE = (float(v) for v in x)
+        self.full.check_altitude(h)
         U, W = V * math.cos(alpha), V * math.sin(alpha)
         Ud, Wd, qd, xEd, zEd, thd = self.full.symmetric_rates(
             (U, W, q, xE, self.fc.altitude - h, theta), (float(u[1]), float(u[0])))
@@ -246,8 +247,12 @@ class LongitudinalModel:
         ``gamma`` (defaults: the reference condition's U0, altitude and Gamma0): the trim of
         the full model (:meth:`RigidBodyModel.trim`: V' = alpha' = q' = 0 with q = 0 and
         theta = gamma + alpha solved for alpha, delta_e and the thrust T), in wind axes.
-        Raises :class:`ModelError` if it fails."""
-        x12, u4, res = self.full.trim(V, h, gamma, tol)
+        Raises :class:`ModelError` if it fails. The reference condition's own trim is the one
+        the full model found when it was made."""
+        if (V, h, gamma, tol) == (None, None, None, 1e-12):  # what model_for solved already
+            x12, u4, res = self.full.x0, self.full.u0, self.full.trim_residual
+        else:
+            x12, u4, res = self.full.trim(V, h, gamma, tol)
         x = _symmetric_to_wind(x12, self.fc.altitude)
         return Trim(x=x, u=np.array([u4[1], u4[0]]), residual=res)
 

@@ -16,13 +16,14 @@ from functools import lru_cache
 from .errors import UnitParseError
 
 __all__ = ["ureg", "parse_quantity", "UnitParseError", "SI_UNITS", "MAX_MAGNITUDE", "MIN_MAGNITUDE",
-           "FT", "SLUG", "SLUG_FT2"]
+           "FT", "LBF", "SLUG", "SLUG_FT2"]
 
 # The US customary units the sources print, as exact SI factors (the international foot and
 # pound of 1959, standard gravity): for showing a result in the source's units without
 # building pint's registry; tests/test_data.py checks them against pint.
 FT = 0.3048  # m per ft
-SLUG = 0.45359237 * 9.80665 / FT  # kg per slug (1 lbf s^2 / ft)
+LBF = 0.45359237 * 9.80665  # N per lbf (a pound mass under standard gravity)
+SLUG = LBF / FT  # kg per slug (1 lbf s^2 / ft)
 SLUG_FT2 = SLUG * FT**2  # kg m^2 per slug ft^2
 
 

@@ -190,6 +190,18 @@ class RigidBodyModel:
     _act: object = None
     _sym: object = None
     trim_residual: float = 0.0
+    # geopotential altitudes (m) where the model's closed-form atmosphere is the ISA: the
+    # layer of the reference altitude (any altitude for a constant atmosphere)
+    altitudes: tuple = (-math.inf, math.inf)
+
+    def check_altitude(self, h: float) -> None:
+        """ModelError if ``h`` (m) lies outside :attr:`altitudes`: the density and speed of
+        sound there would be the reference layer's formula extrapolated, not the ISA."""
+        lo, hi = self.altitudes
+        if not lo <= h <= hi:
+            raise ModelError(f"altitude {h:.6g} m is outside {lo:g}..{hi:g} m, the ISA layer of the reference "
+                             f"condition ({self.fc.altitude:g} m), where the model's closed-form atmosphere "
+                             "holds; model a condition in that layer")
 
     def actions(self, x, u, xdot=None) -> np.ndarray:
         """Aerodynamic + propulsive forces and moments (X, Y, Z, L, M, N) at (x, u)."""
@@ -201,7 +213,9 @@ class RigidBodyModel:
         return self.rates(self.x0, self.u0)
 
     def rates(self, x, u) -> np.ndarray:
-        """xdot = M(x, u)^-1 f(x, u) with f = -r(0, x, u) (the model is linear in xdot)."""
+        """xdot = M(x, u)^-1 f(x, u) with f = -r(0, x, u) (the model is linear in xdot);
+        ModelError once the height leaves :attr:`altitudes`."""
+        self.check_altitude(self.fc.altitude - x[_ZE])
         z = np.zeros(12)
         M = np.array(self._Mx(z, x, u), dtype=float)
         f = -np.array(self._r(z, x, u), dtype=float).ravel()
@@ -223,14 +237,15 @@ class RigidBodyModel:
         alpha, the elevator delta_e and the throttle delta_T (``scipy.optimize.root``, started
         from alpha = delta_e = 0 and the throttle that balances the drag, which is the
         solution when C_L0 balances the weight). Returns (x, u, residual), the 12 states, the
-        4 inputs and max |Vdot/g, alphadot, Qdot|; raises :class:`ModelError` if it fails or
-        needs |alpha| > 30 deg."""
+        4 inputs and max |Vdot/g, alphadot, Qdot|; raises :class:`ModelError` if it fails,
+        needs |alpha| > 30 deg, or ``h`` lies outside :attr:`altitudes`."""
         from scipy.optimize import root
 
         fc = self.fc
         V = fc.U0 if V is None else float(V)
         h = fc.altitude if h is None else float(h)
         gamma = fc.gamma0 if gamma is None else float(gamma)
+        self.check_altitude(h)
         W = fc.m * fc.g
 
         def state(z):
@@ -313,7 +328,9 @@ def model_for(fc, Tmax: float = 4 * 205e3, thrust_law: str | None = None,
         return lambda xdot, x, u: f(xdot, x, u, p)
 
     sym = _lambdified_symmetric(eta)
+    layer = isa_layer(fc.altitude) if "isa" in (density, speed_of_sound) else None
     model = RigidBodyModel(fc=fc, Tmax=Tmax, eta=eta, values=vals, x0=np.zeros(12), u0=np.zeros(4),
+                           altitudes=(layer.bottom, layer.top) if layer else (-math.inf, math.inf),
                            _sym=lambda *a: sym(*a, *p),
                            **{k: _lazy(eta, i, lam) for i, k in enumerate(("_r", "_Mx", "_Rx", "_Ru", "_act"))})
     model.x0, model.u0, model.trim_residual = model.trim()
@@ -352,7 +369,8 @@ def symbolic_symmetric(eta: int = -2):
     zero = {s: 0 for s in (*X_LD, *INPUTS[2:])}
     rs = r.extract(lon, [0]).xreplace(zero)
     M = rs.jacobian([rb.rate_of(s) for s in X_LON])
-    assert M[3:, :] == sp.Matrix.hstack(sp.zeros(3, 3), sp.eye(3)), "16.1c-d are explicit"
+    if M[3:, :] != sp.Matrix.hstack(sp.zeros(3, 3), sp.eye(3)):  # 16.1c-d are explicit in the rates
+        raise ModelError("internal: the kinematic rows of the symmetric residual are not explicit")
     return M[:3, :3], -rs.xreplace({s: 0 for s in RATES})
 
 
