@@ -49,8 +49,11 @@ def published(cid: str) -> dict[str, float]:
 
 
 def report_inputs(cid: str) -> dict[str, dict[str, float]]:
-    """The printed inputs of the report's matrices: Tables IX-3, IX-4 and IX-8 of ``cid``."""
-    return {table: _block(table, cid) for table in ("conditions", "longitudinal", "lateral")}
+    """The printed numbers the report's matrices are built from, for condition ``cid``: the
+    speed and angle of attack of Table IX-3 and the derivatives of Tables IX-4 and IX-8."""
+    c = _block("conditions", cid)
+    return {"conditions": {"V": c["V"], "alpha": c["alpha"]}, "longitudinal": _block("longitudinal", cid),
+            "lateral": _block("lateral", cid)}
 
 
 def _longitudinal(c: dict, d: dict) -> np.ndarray:
@@ -106,7 +109,7 @@ def report_modes(cid: str) -> dict[str, float]:
 def rounding_bound(cid: str) -> dict[str, float]:
     """How far rounding can separate :func:`report_modes` from :func:`published`, to first
     order: the rounding of the published value (half a unit of its last digit) plus the sum,
-    over every input of Tables IX-3, IX-4 and IX-8 (flight condition and derivatives), of the
+    over every input of :func:`report_inputs` (speed, angle of attack, derivatives), of the
     change of the computed value when that input moves by half a unit of its last digit."""
     raw, inputs = load_printed(FILE), report_inputs(cid)
     nominal = modes_from_inputs(inputs)
