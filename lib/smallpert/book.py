@@ -22,7 +22,27 @@ from typing import Iterable, Sequence
 
 from .paths import book_dir
 
-__all__ = ["Chapter", "ERRATA_COLUMNS", "Table", "errata_files", "write_errata"]
+__all__ = ["Chapter", "ERRATA_COLUMNS", "MODE_WORDS", "Table", "errata_files", "mode_words",
+           "write_errata"]
+
+# How a table a student reads names a mode: words, never the library's identifiers.
+MODE_WORDS = {
+    "short_period": "short period",
+    "phugoid": "phugoid",
+    "phugoid_real": "phugoid (two real roots)",
+    "dutch_roll": "Dutch roll",
+    "dutch_roll_real": "Dutch roll (two real roots)",
+    "roll": "roll subsidence",
+    "roll_mode": "roll subsidence",
+    "spiral": "spiral",
+    "roll_spiral": "coupled roll-spiral",
+}
+
+
+def mode_words(name: str) -> str:
+    """The words a table prints for the mode called ``name`` in the library ("dutch_roll" ->
+    "Dutch roll"); an unknown name is returned with its underscores as spaces."""
+    return MODE_WORDS.get(name, str(name).replace("_", " "))
 
 ERRATA_COLUMNS = ("chapter", "where", "printed", "computed", "diagnosis")
 
