@@ -1,12 +1,16 @@
-# The course pack's build. `make` sets up .venv and rebuilds what changed; `make test`
-# runs the unit tests and the notebook validation. Every target creates the environment
-# first when it is missing, so each one works alone on a fresh machine.
+# The course pack's build. `make` sets up .venv (environment.txt: what reading, running the
+# chapters and the homework need) and rebuilds what changed; `make test` adds the tools of
+# environment-dev.txt and the Debian packages its checks need, then runs every check. Every
+# target creates what it needs first when it is missing, so each one works alone on a fresh
+# machine.
 
 SHELL      := /bin/bash
 PYTHON3    ?= python3
 VENV       := .venv
 PY         := $(VENV)/bin/python
 ENV_STAMP  := $(VENV)/.installed
+DEV_STAMP  := $(VENV)/.installed-dev
+comma      := ,
 export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 export PYTHONHASHSEED := 0
 export OMP_NUM_THREADS := 1
@@ -21,14 +25,14 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # imports (pytest's plugin packages included): about 1.3 s a process, on every run.
 unexport PYTHONDONTWRITEBYTECODE
 
-.PHONY: all book FORCE rebuild test test-suite test-build test-grading test-browser test-pdf test-explore unit lab clean bench env html pdf help
+.PHONY: all book FORCE rebuild env env-dev test test-suite test-build test-grading test-browser test-pdf test-explore unit lab clean bench env html pdf help
 
 all: book
 
 help:
 	@echo "make          set up .venv, execute the chapters whose inputs or outputs changed"
 	@echo "make rebuild  execute every chapter (BUILD_ARGS=--fresh-kernels: a new kernel for each)"
-	@echo "make test     ruff, unit tests + notebook validation (nbval), the build tool's tests, the grading tests, then the browser check of the HTML book"
+	@echo "make test     every check: ruff, unit tests + nbval, the build tool, grading, the browser check, the PDF (SKIP=browser,sandbox skips by name)"
 	@echo "make test-suite  ruff, unit tests + nbval alone (NBVAL_KERNELS=fresh: a new kernel per notebook)"
 	@echo "make test-build  the build tool (tools/build.py, make) on tiny trees: staleness, kills, Ctrl-C, the lock"
 	@echo "make test-explore  property tests with random seeds and more examples"
@@ -42,16 +46,25 @@ help:
 	@echo "make clean    remove build products that are not committed"
 
 env: $(ENV_STAMP)
+env-dev: $(DEV_STAMP)
 
 # Packages the dependencies pull in that the pack removes again (why: environment.txt).
 NOT_INSTALLED = rfc3987-syntax lark
 
+# The student's environment: environment.txt and the library (editable). The pip of
+# python3 -m venv is recent enough; upgrading it would cost a download on every fresh machine.
 $(ENV_STAMP): environment.txt lib/pyproject.toml
 	@test -x $(PY) || $(PYTHON3) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -r environment.txt
-	$(PY) -m pip uninstall --quiet --yes $(NOT_INSTALLED)
-	$(PY) -m pip install --quiet --no-deps -e lib
+	$(PY) -m pip install --quiet --disable-pip-version-check -r environment.txt
+	$(PY) -m pip uninstall --quiet --yes $(NOT_INSTALLED) 2>/dev/null
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps -e lib
+	@touch $@
+
+# The tools that test, typeset and grade: both files in one pip run, so they resolve as one
+# set (a pin of environment-dev.txt that conflicted with environment.txt fails here).
+$(DEV_STAMP): $(ENV_STAMP) environment-dev.txt
+	$(PY) -m pip install --quiet --disable-pip-version-check -r environment.txt -r environment-dev.txt
+	$(PY) -m pip uninstall --quiet --yes $(NOT_INSTALLED) 2>/dev/null
 	@touch $@
 
 # One Python process executes every stale chapter. tools/build.py decides which, by content
@@ -77,11 +90,31 @@ FORCE:
 rebuild: $(ENV_STAMP)
 	$(PY) tools/build.py --all $(BUILD_ARGS)
 
-# `make test`: the unit tests and nbval (test-suite), the build tool's tests (test-build),
-# the homework grading tests (test-grading), then the browser check of the HTML book
-# (test-browser), in that order; each can be run (and timed) alone, and each has its own
-# time budget (make bench).
-test: test-suite test-build test-grading test-browser
+# `make test`: every check, in this order: the unit tests and nbval (test-suite), the build
+# tool's tests (test-build), the homework grading tests (test-grading), the browser check of
+# the HTML book (test-browser) and the PDF read back (test-pdf). Each can be run (and timed)
+# alone and has its own time budget (make bench). First tools/system_deps.sh installs the
+# Debian packages the checks need (chromium, poppler-utils, bubblewrap) where the user can
+# (root with apt-get), or stops naming them. A check is skipped only by name,
+# `make test SKIP=browser,sandbox`; any other skip fails (SMALLPERT_STRICT_SKIPS, see
+# tests/conftest.py). Every step runs even if one fails; the last lines sum them up
+# (tools/test_summary.py), skipped checks counted.
+SKIP ?=
+export SMALLPERT_SKIP := $(SKIP)
+SKIPPED     = $(subst $(comma), ,$(SKIP))
+TEST_STEPS := test-suite test-build test-grading test-browser test-pdf
+# Set by make test for its steps: where each step's pytest writes its JUnit report.
+TEST_REPORTS ?=
+JUNIT = $(if $(TEST_REPORTS),--junitxml=$(TEST_REPORTS)/$@.xml)
+
+test: $(DEV_STAMP)
+	@SKIP=$(SKIP) tools/system_deps.sh
+	@reports=$(CURDIR)/.cache/test-reports; rm -rf "$$reports"; mkdir -p "$$reports"; \
+	export SMALLPERT_STRICT_SKIPS=1; \
+	$(if $(filter sandbox,$(SKIPPED)),,export SMALLPERT_REQUIRE_SANDBOX=1;) \
+	status=0; for step in $(TEST_STEPS); do \
+	  $(MAKE) --no-print-directory $$step TEST_REPORTS="$$reports" || status=1; done; \
+	SKIP=$(SKIP) $(PY) tools/test_summary.py "$$reports" $(TEST_STEPS) || status=1; exit $$status
 
 # ruff (pyflakes and bugbear rules) first, then unit tests and nbval in one pytest run on
 # two workers (pytest-xdist): `--dist loadfile` keeps each notebook's cells together in one
@@ -94,10 +127,10 @@ test: test-suite test-build test-grading test-browser
 RUFF ?= $(VENV)/bin/ruff
 NBVAL_KERNELS ?= warm
 
-test-suite: $(ENV_STAMP)
+test-suite: $(DEV_STAMP)
 	$(RUFF) check --quiet --output-format concise --select F,B lib tools tests
 	scratch=$$(mktemp -d) && trap 'rm -rf "$$scratch"' EXIT && \
-	SMALLPERT_BOOK_DIR=$$scratch SMALLPERT_NBVAL_KERNELS=$(NBVAL_KERNELS) $(PY) -m pytest -q \
+	SMALLPERT_BOOK_DIR=$$scratch SMALLPERT_NBVAL_KERNELS=$(NBVAL_KERNELS) $(PY) -m pytest -q $(JUNIT) \
 	  -p no:cacheprovider -p tests.nbval_kernels -n 2 --dist loadfile --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval-sanitize.cfg \
 	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py \
 	  --ignore=tests/test_pdf.py --ignore=tests/test_build.py tests book/notebooks
@@ -105,36 +138,34 @@ test-suite: $(ENV_STAMP)
 # The build tool on tiny project trees (tests/test_build.py): every build there is a real
 # tools/build.py or make process with its own kernels, killed, interrupted or made to wait
 # on purpose, like the grading tests' sandboxes; its own budget (about 20 s, make bench).
-test-build: $(ENV_STAMP)
-	$(PY) -m pytest -q -p no:cacheprovider tests/test_build.py
+test-build: $(DEV_STAMP)
+	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider tests/test_build.py
 
 # The homework tests (tests/test_homework.py, tests/test_grading.py): the release, the
 # solutions' full marks, and adversarial submissions graded in their sandboxes. One worker
 # a file (`--dist loadfile`): the adversarial set is graded once, by the worker of its file.
-test-grading: $(ENV_STAMP)
-	$(PY) -m pytest -q -rs -p no:cacheprovider -n 2 --dist loadfile -m grading tests/test_grading.py tests/test_homework.py
+test-grading: $(DEV_STAMP)
+	$(PY) -m pytest -q -rs $(JUNIT) -p no:cacheprovider -n 2 --dist loadfile -m grading tests/test_grading.py tests/test_homework.py
 
 # Every page of the HTML book in headless Chromium, offline (tests/test_browser.py), and
 # every explorable moved by its slider (tests/test_explorables_browser.py), the two files
 # side by side, each with its own browser (two cores, two renderers); the
-# site is brought up to date first (incremental). Skips, and says so, without chromium.
-test-browser: html
-	@test -x $(CHROMIUM) || echo "test-browser: SKIPPED, no browser at $(CHROMIUM) (apt-get install -y chromium)"
-	$(PY) -m pytest -q -p no:cacheprovider -rs -n 2 --dist loadfile tests/test_browser.py tests/test_explorables_browser.py
+# site is brought up to date first (incremental; not with SKIP=browser).
+test-browser: $(DEV_STAMP) $(if $(filter browser,$(SKIPPED)),,html)
+	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs -n 2 --dist loadfile tests/test_browser.py tests/test_explorables_browser.py
 
 # The PDF read back with pdftotext (tests/test_pdf.py); builds the PDF first (slow).
-test-pdf: pdf
-	@command -v pdftotext >/dev/null || echo "test-pdf: SKIPPED, no pdftotext (apt-get install -y poppler-utils)"
-	$(PY) -m pytest -q -p no:cacheprovider -rs tests/test_pdf.py
+test-pdf: $(DEV_STAMP) $(if $(filter browser,$(SKIPPED)),,pdf)
+	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs tests/test_pdf.py
 
-unit: $(ENV_STAMP)
+unit: $(DEV_STAMP)
 	$(PY) -m pytest -q -p no:cacheprovider --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py \
 	  --ignore=tests/test_pdf.py tests
 
 # The property tests only, with fresh random examples on every run and many more of them
 # (the "explore" profile of tests/conftest.py). A failure prints the example and a
 # @reproduce_failure blob; turn it into a fix or an explicit example in the test.
-test-explore: $(ENV_STAMP)
+test-explore: $(DEV_STAMP)
 	SMALLPERT_HYPOTHESIS=explore $(PY) -m pytest -q -p no:cacheprovider -n 2 -m hypothesis tests
 
 # Chapters (chapters/*.md) open as notebooks; saving writes both the chapter and its paired
@@ -149,17 +180,17 @@ BOOK_DATE = $(shell git log -1 --format=%ct 2>/dev/null || echo 0)
 export CHROMIUM ?= /usr/bin/chromium
 
 html: export SOURCE_DATE_EPOCH = $(BOOK_DATE)
-html: $(ENV_STAMP)
+html: $(DEV_STAMP)
 	$(VENV)/bin/jupyter-book build --quiet book --path-output book/_build/site
 	@echo "HTML book: book/_build/site/_build/html/index.html"
 
 # The whole book as one PDF, offline: the single-page build printed by headless Chromium.
 pdf: export SOURCE_DATE_EPOCH = $(BOOK_DATE)
-pdf: $(ENV_STAMP)
+pdf: $(DEV_STAMP)
 	$(VENV)/bin/jupyter-book build --quiet --builder singlehtml book --path-output book/_build/pdf
 	$(PY) tools/pdf.py book/_build/pdf/_build/singlehtml book/_build/pdf/book.pdf
 
-bench: $(ENV_STAMP)
+bench: $(DEV_STAMP)
 	$(PY) tools/bench.py
 
 clean:
@@ -170,7 +201,7 @@ clean:
 # autograder files from chapters/homework/ (nbgrader); tools/homework.py rebuilds only what
 # changed (content hashes), so it runs every time.
 .PHONY: homework grade
-homework: $(ENV_STAMP)
+homework: $(DEV_STAMP)
 	$(PY) tools/homework.py
 
 # make grade SUBMISSIONS=dir GRADES=file.csv [UNSAFE=1]: each notebook in its own sandbox.

@@ -53,8 +53,53 @@ def pytest_collection_modifyitems(config, items):
     --no-loadscope-reorder`) end together on short unit-test files instead of one worker
     running a long file alone at the end. The sort is stable: the order within a file is kept."""
     items.sort(key=_cost_rank)
+    _mark_skipped_by_name(items)
 
 
 def pytest_configure(config):
     config.addinivalue_line("markers", "grading: runs homework notebooks in sandboxes (tests/test_grading.py); "
                             "time them alone with -m grading")
+
+
+# `make test` runs every check. A check is skipped only when asked by name (SKIP=browser,sandbox
+# on the make command line, passed here as SMALLPERT_SKIP): those files' tests are marked
+# skipped at collection, so the summary counts them. Any other skip (a missing browser,
+# sandbox or PDF tool that tools/system_deps.sh should have installed) fails the test when
+# SMALLPERT_STRICT_SKIPS is set, as make test sets it: a green run cannot hide a check that did
+# not run.
+SKIP_GROUPS = {
+    "browser": ("test_browser.py", "test_explorables_browser.py", "test_pdf.py", "test_a11y.py"),
+    "sandbox": ("test_grading.py",),
+}
+
+
+def _skipped_by_name():
+    asked = {g.strip() for g in os.environ.get("SMALLPERT_SKIP", "").split(",") if g.strip()}
+    unknown = asked - set(SKIP_GROUPS)
+    if unknown:
+        raise pytest.UsageError(f"SKIP={','.join(sorted(asked))}: unknown check group(s) "
+                                f"{', '.join(sorted(unknown))}; known: {', '.join(SKIP_GROUPS)}")
+    return asked
+
+
+def _mark_skipped_by_name(items):
+    asked = _skipped_by_name()
+    for item in items:
+        for group in asked:
+            if item.path.name in SKIP_GROUPS[group]:
+                item.add_marker(pytest.mark.skip(reason=f"skipped by name: SKIP={group}"))
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    report = outcome.get_result()
+    if not os.environ.get("SMALLPERT_STRICT_SKIPS") or not report.skipped or hasattr(report, "wasxfail"):
+        return
+    reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
+    if "skipped by name: SKIP=" in reason:
+        return
+    report.outcome = "failed"
+    report.longrepr = (f"{item.nodeid}: skipped without being asked ({reason}). make test runs every "
+                       "check: install what it needs (tools/system_deps.sh) or skip the group by name, "
+                       "make test SKIP=browser,sandbox")

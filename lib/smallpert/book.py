@@ -23,7 +23,7 @@ from typing import Iterable, Sequence
 from .paths import book_dir
 
 __all__ = ["Chapter", "ERRATA_COLUMNS", "MODE_WORDS", "Table", "errata_files", "mode_words",
-           "write_errata"]
+           "reproducible_svg", "write_errata"]
 
 # How a table a student reads names a mode: words, never the library's identifiers.
 MODE_WORDS = {
@@ -100,6 +100,40 @@ class Table:
         return self.to_markdown()
 
 
+# matplotlib's SVG: numbers with up to six decimals, and ids of clip paths (p...), markers
+# (m...) and hatches (h...) that hash the full-precision geometry. Both carry rounding noise
+# that depends on the CPU's numerical kernels (OpenBLAS and numpy choose theirs per
+# processor): a coordinate of 17.206553 on one machine is 17.206552 on another, and an id
+# that hashes it differs wholesale. reproducible_svg rounds every coordinate to 0.01 pt
+# (1/7200 inch, far below what a screen or a printer shows; the noise is about 1e-10 pt, so
+# two machines disagree only if a value sits within that of a rounding boundary) and numbers
+# the ids in order of appearance under a prefix of the figure's own name, unique in a page
+# that shows several figures inline. matplotlib has no setting for either.
+_SVG_ID = re.compile(r'id="([pmh][0-9a-f]{10})"')
+_SVG_NUMBER = re.compile(r"-?\d+\.\d{3,}")  # matplotlib writes up to six decimals
+_SVG_SCALE = re.compile(r"scale\([^)]*\)")
+
+
+def _round_number(match: re.Match) -> str:
+    text = f"{float(match.group(0)):.2f}".rstrip("0").rstrip(".")
+    return "0" if text == "-0" else text
+
+
+def reproducible_svg(svg: str, prefix: str) -> str:
+    """``svg`` (matplotlib's output) with coordinates rounded to 0.01 pt and its hashed ids
+    renumbered ``<prefix>-p1``, ``<prefix>-m2``, ...; glyph scales (``scale(...)``) are kept
+    exact, since text drawn as paths is scaled by them."""
+    ids: dict[str, str] = {}
+    for old in _SVG_ID.findall(svg):
+        ids.setdefault(old, f"{prefix}-{old[0]}{len(ids) + 1}")
+    if ids:
+        svg = re.sub(r"\b(" + "|".join(map(re.escape, ids)) + r")\b", lambda m: ids[m.group(1)], svg)
+    parts = _SVG_SCALE.split(svg)
+    scales = _SVG_SCALE.findall(svg)
+    out = [_SVG_NUMBER.sub(_round_number, part) for part in parts]
+    return "".join(p + s for p, s in zip(out, scales + [""]))
+
+
 class Chapter:
     """Output of one chapter: ``Chapter("16-7-longitudinal-dynamics")``."""
 
@@ -131,7 +165,10 @@ class Chapter:
         self.figure_dir.mkdir(parents=True, exist_ok=True)
         path = self.figure_dir / f"{stem}.svg"
         with matplotlib.rc_context({"svg.hashsalt": "smallpert", "svg.fonttype": "path"}):
-            fig.savefig(path, format="svg", metadata={"Date": None, "Creator": None})
+            buf = io.StringIO()
+            fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
+        _write_if_changed(path, reproducible_svg(buf.getvalue(), f"{self.name}-{stem}"))
+        with matplotlib.rc_context({"svg.hashsalt": "smallpert", "svg.fonttype": "path"}):
             if png:
                 fig.savefig(self.figure_dir / f"{stem}.png", format="png", dpi=100,
                             metadata={"Software": None})

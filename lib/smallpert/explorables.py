@@ -110,6 +110,19 @@ def load() -> _Html:
     return _Html(style + "".join(f"<script type=\"text/javascript\">\n{js}\n</script>\n" for js in res.js_raw))
 
 
+def _stable(values) -> np.ndarray:
+    """``values`` rounded to 1e-9 (absolute), the precision the page's data is written with.
+
+    The eigenvalues and responses carry rounding noise in their last bits that depends on the
+    CPU's numerical kernels (OpenBLAS and numpy pick theirs per processor); Bokeh writes
+    arrays bit for bit, so unrounded data would make the committed notebooks differ from one
+    machine to the next. Roots and responses here are of order 1e-3 to 10, the noise about
+    1e-15 of that: rounding at 1e-9 leaves the figures unchanged to the eye and to the
+    browser test's tolerances, and two machines agree unless a value falls within the noise of
+    a rounding boundary (about one chance in a million per value). ``+ 0.0`` writes -0 as 0."""
+    return np.round(np.asarray(values, dtype=float), 9) + 0.0
+
+
 def _embed(name: str, layout, ready) -> str:
     """div + script of ``layout`` (``ready`` runs once the page has rendered it), ids renumbered."""
     from bokeh.document import Document
@@ -215,12 +228,12 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
     n = roots.shape[1]
     data = {"x": x}
     for j in range(n):
-        data[f"re{j}"], data[f"im{j}"] = roots[:, j].real.copy(), roots[:, j].imag.copy()
+        data[f"re{j}"], data[f"im{j}"] = _stable(roots[:, j].real), _stable(roots[:, j].imag)
     grid = ColumnDataSource(data)
     v0 = float(x[len(x) // 2] if value is None else value)
     k0 = int(np.argmin(np.abs(x - v0)))
     v0 = float(x[k0])
-    now = ColumnDataSource({"re": list(roots[k0].real), "im": list(roots[k0].imag)})
+    now = ColumnDataSource({"re": list(_stable(roots[k0].real)), "im": list(_stable(roots[k0].imag))})
 
     kw = dict(width=430, height=360, tools="pan,wheel_zoom,box_zoom,reset,save")
     loc = figure(title="roots", x_axis_label="Re (1/s)", y_axis_label="Im (1/s)", **kw)
@@ -253,7 +266,7 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
     layout = column(slider, row(loc, sig), div)
     if response is not None:
         coarse = np.arange(0, x.size, response.stride)
-        ys = _free_responses(stack[0::4][coarse], response)
+        ys = _stable(_free_responses(stack[0::4][coarse], response))
         src = ColumnDataSource({"t": np.asarray(response.t, dtype=float), **{f"y{o}": ys[0, o] for o in range(ys.shape[1])}},
                                name=f"{name}-response")
         fig = figure(title="free response at the nearest precomputed grid point", x_axis_label="t (s)",
