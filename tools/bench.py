@@ -14,7 +14,11 @@ Reports, on this machine:
 6. the homework: the release from scratch, grading the 8 solutions, ``make test-grading``
    (its own budget, about 60 s);
 7. the book: ``make html`` cold and warm, ``make test-browser`` (its own budget, about 30 s),
-   the largest chapter page, ``make pdf``.
+   the largest chapter page, ``make pdf``;
+8. a newcomer's first ``make``: a fresh clone, an empty pip cache (every package downloaded, as
+   on a fresh machine), ``make`` timed with its install, and the size of the environment it
+   made; then what ``make env-dev`` (the tools of ``make test``) adds;
+9. every step beside its budget, in one table at the end.
 
 It is a report, not a test: nothing fails on a slow machine.
 """
@@ -52,10 +56,20 @@ def build_times(out: str) -> dict[str, float]:
     return {m.group(1): float(m.group(2)) for m in re.finditer(r"executed (\S+) in ([0-9.]+) s", out)}
 
 
+# Each budget: (what, measured value, limit, unit); filled as the steps run, printed last.
+BUDGETS: list[tuple[str, float, float, str]] = []
+
+
+def budget(what: str, value: float, limit: float, unit: str) -> None:
+    BUDGETS.append((what, value, limit, unit))
+
+
 def script_env(scratch: Path) -> dict:
-    env = dict(os.environ)
-    env.update({"MPLBACKEND": "Agg", "SMALLPERT_BOOK_DIR": str(scratch), "MATPLOTLIBRC": str(ROOT / "matplotlibrc"),
-                "PYTHONHASHSEED": "0", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"})
+    """The chapter kernels' own environment (tools/kernel_state.py), non-interactive plots."""
+    from kernel_state import kernel_env  # tools/ is on the path: this file runs as a script
+
+    env = kernel_env(ROOT, scratch)
+    env["MPLBACKEND"] = "Agg"
     return env
 
 
@@ -116,9 +130,11 @@ def main() -> int:
     ratio = sum(t for _, t in pairs) / sum(f for f, _ in pairs)
     print(f"test-suite / make rebuild, both pairs: {ratio:.2f} (target <= {TEST_TARGET}: "
           f"{'met' if ratio <= TEST_TARGET else 'NOT met'})")
+    budget("unit tests + nbval / make rebuild", ratio, TEST_TARGET, "x")
     build_tests, out = sh(["make", "-s", "test-build"], env=test_env)
     summary = [line for line in out.splitlines() if re.search(r"\d+ passed", line)]
     print(f"make test-build: {build_tests:.1f} s ({summary[-1].strip() if summary else 'no summary'}; budget about 20)")
+    budget("make test-build", build_tests, 20, "s")
     sh(["make", "-s"])
     noop, _ = sh(["make", "-s"])
     print(f"no-op make: {noop:.2f} s")
@@ -155,6 +171,7 @@ def homework_times() -> None:
     print(f"make homework, all 8 from scratch: {build:.1f}")
     print(f"grading the 8 solutions (sandboxed): {grade:.1f}")
     print(f"make test-grading: {tests:.1f} ({summary[-1].strip() if summary else 'no summary'}; budget about 60)")
+    budget("make test-grading", tests, 60, "s")
 
 
 def book_times() -> None:
@@ -170,14 +187,55 @@ def book_times() -> None:
     print(f"make html, from scratch: {cold:.1f}; nothing changed: {warm:.1f}")
     print(f"make test-browser (site built): {browser:.1f} ({summary[-1].strip() if summary else 'no summary'};"
           " budget about 30)")
+    budget("make test-browser", browser, 30, "s")
     pages = sorted((ROOT / "book/_build/site/_build/html/notebooks").glob("*.html"), key=lambda p: p.stat().st_size)
     if pages:
         print(f"largest chapter page: {pages[-1].name}, {pages[-1].stat().st_size / 1e6:.2f} MB of HTML (limit 5 MB)")
     print(f"make pdf: {pdf:.1f}")
 
 
+def du_mb(path: Path) -> float:
+    return sum(p.lstat().st_size for p in path.rglob("*") if not p.is_symlink() and p.is_file()) / 1e6
+
+
+def first_make_times() -> None:
+    """A newcomer's two commands' set-up, measured on a fresh clone with an empty pip cache."""
+    with tempfile.TemporaryDirectory() as tmp:
+        clone = Path(tmp) / "pack"
+        t0 = time.perf_counter()
+        subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
+        env = {k: v for k, v in os.environ.items() if not k.startswith("MAKE")}
+        env["PIP_NO_CACHE_DIR"] = "1"  # every package downloaded, as on a fresh machine
+        res = subprocess.run(["make", "-s"], cwd=clone, env=env, capture_output=True, text=True)
+        first = time.perf_counter() - t0
+        if res.returncode:
+            print(res.stdout[-2000:], res.stderr[-2000:], file=sys.stderr)
+            raise SystemExit("bench: make in a fresh clone failed")
+        executed = build_times(res.stdout + res.stderr)
+        core = du_mb(clone / ".venv")
+        t0 = time.perf_counter()
+        subprocess.run(["make", "-s", "env-dev"], cwd=clone, env=env, capture_output=True, check=True)
+        dev_time, dev = time.perf_counter() - t0, du_mb(clone / ".venv")
+    print("\na newcomer's first make (fresh clone, empty pip cache)")
+    print(f"clone -> make (install + build): {first:.1f} s; chapters executed: {len(executed)}")
+    print(f"environment of make: {core:.0f} MB; with the tools of make test (make env-dev, {dev_time:.0f} s "
+          f"more): {dev:.0f} MB")
+    budget("clone -> make (install + build)", first, 90, "s")
+    budget("environment of make", core, 750, "MB")
+
+
+def print_budgets() -> None:
+    print("\nevery step beside its budget")
+    print(f"{'step':<40} {'measured':>10} {'budget':>10}  verdict")
+    for what, value, limit, unit in BUDGETS:
+        verdict = "within" if value <= limit else f"over by {100 * (value / limit - 1):.0f} %"
+        print(f"{what:<40} {value:>9.2f}{unit:<1} {limit:>9.2f}{unit:<1}  {verdict}")
+
+
 if __name__ == "__main__":
     status = main()
     homework_times()
     book_times()
+    first_make_times()
+    print_budgets()
     sys.exit(status)
