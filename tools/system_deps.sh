@@ -11,6 +11,12 @@
 # one command that installs them, and exits 2.
 set -euo pipefail
 skip=",${SKIP:-},"
+for group in ${SKIP//,/ }; do
+  case $group in
+    browser|sandbox) ;;
+    *) echo "make test: SKIP=${SKIP}: unknown check group '$group' (known: browser, sandbox)" >&2; exit 2 ;;
+  esac
+done
 need=()
 if [[ $skip != *,browser,* ]]; then
   [ -x "${CHROMIUM:-/usr/bin/chromium}" ] || need+=(chromium)
