@@ -132,7 +132,7 @@ test-suite: $(DEV_STAMP)
 	scratch=$$(mktemp -d) && trap 'rm -rf "$$scratch"' EXIT && \
 	SMALLPERT_BOOK_DIR=$$scratch SMALLPERT_NBVAL_KERNELS=$(NBVAL_KERNELS) $(PY) -m pytest -q $(JUNIT) \
 	  -p no:cacheprovider -p tests.nbval_kernels -n 2 --dist loadfile --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval-sanitize.cfg \
-	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py \
+	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py --ignore=tests/test_student_pages.py \
 	  --ignore=tests/test_pdf.py --ignore=tests/test_build.py tests book/notebooks
 
 # The build tool on tiny project trees (tests/test_build.py): every build there is a real
@@ -152,7 +152,7 @@ test-grading: $(DEV_STAMP)
 # side by side, each with its own browser (two cores, two renderers); the
 # site is brought up to date first (incremental; not with SKIP=browser).
 test-browser: $(DEV_STAMP) $(if $(filter browser,$(SKIPPED)),,html)
-	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs -n 2 --dist loadfile tests/test_browser.py tests/test_explorables_browser.py
+	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs -n 2 --dist loadfile tests/test_browser.py tests/test_explorables_browser.py tests/test_student_pages.py
 
 # The PDF read back with pdftotext (tests/test_pdf.py); builds the PDF first (slow).
 test-pdf: $(DEV_STAMP) $(if $(filter browser,$(SKIPPED)),,pdf)

@@ -68,7 +68,8 @@ def pytest_configure(config):
 # SMALLPERT_STRICT_SKIPS is set, as make test sets it: a green run cannot hide a check that did
 # not run.
 SKIP_GROUPS = {
-    "browser": ("test_browser.py", "test_explorables_browser.py", "test_pdf.py", "test_a11y.py"),
+    "browser": ("test_browser.py", "test_explorables_browser.py", "test_pdf.py", "test_a11y.py",
+                "test_student_pages.py"),
     "sandbox": ("test_grading.py",),
 }
 

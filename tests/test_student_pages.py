@@ -1,0 +1,122 @@
+"""The student's chapters read as a textbook, checked on the HTML book as a reader gets it
+(issue 19): every mention of the source sits in a collapsed "Source note" aside, no cell shows
+audit output (True, "derived = printed"), no software is named in the prose, each chapter ends
+with its key points and questions, and no page is longer than one sitting.
+
+The pages are the student's part of the table of contents (book/_toc.yml, written by
+tools/build.py): everything but the instructors' part, the errata and the index. The site is
+the one `make html` built (make test-browser builds it first).
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+SITE = ROOT / "book" / "_build" / "site" / "_build" / "html"
+TOC = ROOT / "book" / "_toc.yml"
+PROSE_LIMIT = 3000  # words of prose on one page: about one sitting (issue 19, section 5)
+
+# A mention of the book this pack is made from, or of its printed values and listings.
+SOURCE_WORDS = re.compile(r"\b(the source|source's|the print\b|as printed|printed (value|number|table|"
+                          r"equation|matri|formula|result|figure|data)|the listing|its listing|MATLAB)", re.I)
+# Software in the prose: the library and its functions, test and tool names.
+SOFTWARE_WORDS = re.compile(r"\b(smallpert|docstring|unit tests?|brentq|aero\.taylor|derivatives_audit|"
+                            r"python-control|scipy|numpy|sympy|nbval|pytest)\b|\b[a-z]+_[a-z_]+\(", re.I)
+AUDIT_OUTPUT = re.compile(r"^\s*((True|False)(\s+(True|False))*|.*derived\s*=\s*printed.*)\s*$", re.I | re.S)
+
+
+def _student_pages() -> list[str]:
+    toc = yaml.safe_load(TOC.read_text(encoding="utf-8"))
+    pages = []
+    for part in toc.get("parts", [{"caption": "", "chapters": toc.get("chapters", [])}]):
+        if str(part.get("caption", "")).lower().startswith("for instructors"):
+            continue
+        pages += [c["file"] for c in part.get("chapters", []) if c["file"].startswith("notebooks/")]
+    return pages
+
+
+PAGES = _student_pages()
+
+
+def _article(page: str):
+    bs4 = pytest.importorskip("bs4")
+    path = SITE / f"{page}.html"
+    if not path.is_file():
+        pytest.skip(f"no HTML book at {SITE}: run `make html` first")
+    soup = bs4.BeautifulSoup(path.read_text(encoding="utf-8"), "html.parser")
+    return soup.find("article") or soup
+
+
+def _prose(article) -> tuple[str, list[str]]:
+    """The page's prose (paragraphs, list items, headings, captions) outside code, outputs,
+    math, tables and Source notes; and the texts of the Source notes."""
+    import copy
+
+    art = copy.copy(article)
+    notes = [n.get_text(" ", strip=True) for n in art.select(".source-note")]
+    for sel in (".source-note", "script", "style", "pre", "code", ".cell_input", ".cell_output", ".math",
+                "mjx-container", "table", ".MathJax", "span.math", "div.math", ".headerlink", ".admonition-index"):
+        for node in art.select(sel):
+            node.decompose()
+    text = " ".join(t.get_text(" ", strip=True) for t in art.find_all(["p", "li", "h1", "h2", "h3", "h4",
+                                                                      "figcaption", "dt", "dd"]))
+    return re.sub(r"\s+", " ", text), notes
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_source_mentioned_only_in_source_notes(page):
+    prose, _ = _prose(_article(page))
+    hits = sorted({m.group(0) for m in SOURCE_WORDS.finditer(prose)})
+    context = [prose[max(0, m.start() - 60):m.end() + 40] for m in SOURCE_WORDS.finditer(prose)][:3]
+    assert not hits, f"{page}: the source is mentioned outside a Source note: {hits}; e.g. {context}"
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_no_software_in_the_prose(page):
+    prose, _ = _prose(_article(page))
+    context = [prose[max(0, m.start() - 50):m.end() + 30] for m in SOFTWARE_WORDS.finditer(prose)][:3]
+    assert not context, f"{page}: software named in the prose: {context}"
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_no_audit_output(page):
+    shown = [o.get_text("\n", strip=True) for o in _article(page).select(".cell_output pre")]
+    bad = [s[:80] for s in shown if AUDIT_OUTPUT.match(s)]
+    assert not bad, f"{page}: a cell shows audit output: {bad}"
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_one_sitting(page):
+    prose, _ = _prose(_article(page))
+    words = len(re.findall(r"[A-Za-z][A-Za-z'-]*", prose))
+    assert words <= PROSE_LIMIT, f"{page}: {words} words of prose (limit {PROSE_LIMIT})"
+
+
+CHAPTERS = [p for p in PAGES if re.match(r"notebooks/16-\d", p)]
+
+
+@pytest.mark.parametrize("page", CHAPTERS)
+def test_ends_with_key_points_and_questions(page):
+    heads = [h.get_text(" ", strip=True).lower() for h in _article(page).find_all(["h2", "h3"])]
+    assert any("key points" in h for h in heads), f"{page}: no Key points section"
+    assert any("check your understanding" in h for h in heads), f"{page}: no Check your understanding section"
+
+
+def test_source_notes_are_collapsed_asides():
+    """Every Source note is one recognisable kind of aside, collapsed until opened."""
+    seen = 0
+    for page in PAGES:
+        for note in _article(page).select(".source-note"):
+            seen += 1
+            classes = note.get("class", [])
+            assert "dropdown" in classes or "toggle-hidden" in classes or note.name == "details", \
+                f"{page}: a Source note that is not collapsed: {classes}"
+            title = note.select_one(".admonition-title")
+            assert title is not None and "source note" in title.get_text(" ", strip=True).lower(), \
+                f"{page}: a Source note without its title"
+    assert seen > 0, "no Source note in the student's book"
