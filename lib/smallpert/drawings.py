@@ -96,8 +96,8 @@ def _rear_shapes(span=0.85):
     s = span / 2.0
     dihedral = np.tan(6.0 * DEG)
     fuselage = _ellipse(0.0, 0.0, 0.04, 0.045)
-    wing = np.array([(-s, -0.018 + s * dihedral), (0.0, -0.035), (s, -0.018 + s * dihedral),
-                     (s, -0.004 + s * dihedral), (0.0, -0.012), (-s, -0.004 + s * dihedral)])
+    wing = np.array([(-s, -0.02 + s * dihedral), (0.0, -0.04), (s, -0.02 + s * dihedral),
+                     (s, 0.0 + s * dihedral), (0.0, -0.01), (-s, 0.0 + s * dihedral)])
     tail = np.array([(-0.17, 0.045), (0.17, 0.045), (0.17, 0.055), (-0.17, 0.055)])
     fin = np.array([(-0.009, 0.04), (0.009, 0.04), (0.005, 0.22), (-0.005, 0.22)])
     engines = [_ellipse(sg * yy, -0.045 + yy * dihedral, 0.018, 0.018)
@@ -252,17 +252,17 @@ def side_view(alpha_deg: float = 8.0, gamma_deg: float = 6.0):
     _axis(ax, cg, g - np.pi / 2, 2.1, r"$z_S$", color=STAB, ls="--")
     # velocity along x_S
     _arrow(ax, cg, 2.3 * np.array([np.cos(g), np.sin(g)]), color=WIND, lw=2.6, head=15, gid="V")
-    pV = 2.0 * np.array([np.cos(g), np.sin(g)]) + np.array([0.05, -0.22])
+    pV = 2.2 * np.array([np.cos(g), np.sin(g)]) + np.array([0.05, -0.25])
     ax.text(*pV, r"$\mathbf{V}$", color=WIND, fontsize=12, ha="center", va="center")
     # angles
     _angle_arc(ax, cg, g, th, 2.75, r"$\alpha$", color=WIND, label_r=2.95)
     _angle_arc(ax, cg, 0.0, th, 3.75, r"$\theta$", color=INK, label_r=3.95)
-    _angle_arc(ax, cg, 0.0, g, 1.55, r"$\gamma$", color=EARTH, label_r=1.75)
+    _angle_arc(ax, cg, 0.0, g, 3.2, r"$\gamma$", color=EARTH, label_r=3.42)
     # forces and velocities along the body axes
     xB = np.array([np.cos(th), np.sin(th)])
     zB = np.array([np.cos(th - np.pi / 2), np.sin(th - np.pi / 2)])
-    p = 3.4 * xB + 0.3 * zB
-    ax.text(*p, r"$X,\ u$", color=BODY, fontsize=11, ha="center", va="top")
+    p = 3.0 * xB - 0.3 * zB
+    ax.text(*p, r"$X,\ u$", color=BODY, fontsize=11, ha="center", va="center")
     p = 1.9 * zB + 0.45 * xB
     ax.text(*p, r"$Z,\ w$", color=BODY, fontsize=11, ha="left", va="center")
     # pitch rate / moment about y_B (into the page): nose up is anticlockwise here
@@ -529,7 +529,7 @@ def phugoid_sketch(fc, *, u_amplitude: float = 5.0):
     return fig
 
 
-def short_period_sketch(fc, *, alpha_amplitude_deg: float = 3.0, exaggerate: float = 4.0):
+def short_period_sketch(fc, *, alpha_amplitude_deg: float = 3.0, exaggerate: float = 5.0):
     """The short period of ``fc`` at constant speed: the aircraft at successive instants,
     pitching, with its body axis x_B (black) and its velocity V (red) drawn from the centre of
     gravity, so that the angle of attack between them can be seen changing; the angles are
@@ -541,29 +541,29 @@ def short_period_sketch(fc, *, alpha_amplitude_deg: float = 3.0, exaggerate: flo
     t = np.linspace(0.0, t_end, 401)
     m = mode_motion(fc, "short_period", t, amplitude=("w", fc.U0 * alpha_amplitude_deg * DEG))
     s = m.states
-    fig = _figure((6.8, 5.4))
-    ax = fig.add_axes([0.02, 0.50, 0.96, 0.46])
+    fig = _figure((6.8, 4.8))
+    ax = fig.add_axes([0.02, 0.52, 0.96, 0.46])
     ax.axis("off")
     ax.set_aspect("equal")
     ax.set_xlim(-1.0, 11.0)
     ax.set_ylim(-1.3, 1.75)
-    times = [0.0, 0.6, 1.2, 1.8, 2.7, 4.0]
+    times = [0.0, 0.7, 1.4, 2.2, 3.6]
     picks = [int(np.argmin(np.abs(t - tm))) for tm in times if tm <= t_end]
-    xs = np.linspace(0.5, 9.9, len(picks))
+    xs = np.linspace(0.6, 9.4, len(picks))
     gamma = s["theta"] - s["alpha"]
     for x, k in zip(xs, picks):
         th = exaggerate * s["theta"][k]
         ga = exaggerate * gamma[k]
-        _draw_shapes(ax, [_place(sh, x - 0.25, 0.0, th, 1.6) for sh in _side_shapes()], z=3)
-        ax.plot([x - 0.25, x - 0.25 + 1.45 * np.cos(th)], [0.0, 1.45 * np.sin(th)], color=INK, lw=1.4, zorder=5)
-        _arrow(ax, (x - 0.25, 0.0), (x - 0.25 + 1.45 * np.cos(ga), 1.45 * np.sin(ga)), color=WIND, lw=2.0,
+        _draw_shapes(ax, [_place(sh, x - 0.3, 0.0, th, 1.6) for sh in _side_shapes()], z=3)
+        ax.plot([x - 0.3, x - 0.3 + 1.35 * np.cos(th)], [0.0, 1.35 * np.sin(th)], color=INK, lw=1.4, zorder=5)
+        _arrow(ax, (x - 0.3, 0.0), (x - 0.3 + 1.35 * np.cos(ga), 1.35 * np.sin(ga)), color=WIND, lw=2.0,
                head=11)
         ax.text(x, -0.55, f"t = {t[k]:.1f} s\n" + rf"$\alpha$ = {np.degrees(s['alpha'][k]):+.1f}°",
                 ha="center", va="top", fontsize=9, color=INK)
     ax.text(-0.9, 1.7, f"Short period of the B747, condition {fc.id}: the nose (black line, $x_B$) "
             "swings about\nthe velocity (red arrow, $\\mathbf{V}$); angles drawn "
             f"{exaggerate:g} times larger; the speed stays the same", fontsize=9.5, va="top", color=INK)
-    bx = _history_axes(fig, [0.1, 0.08, 0.86, 0.34])
+    bx = _history_axes(fig, [0.1, 0.09, 0.86, 0.36])
     _curve(bx, t, np.degrees(s["alpha"]), r"angle of attack $\alpha$", color=WIND, ls="-", marker="o",
            markevery=40, gid="alpha", label_at=0.6)
     _curve(bx, t, np.degrees(s["theta"]), r"pitch attitude $\theta$", color=INK, ls="--", gid="theta",
@@ -589,8 +589,8 @@ def roll_sketch(fc, *, p0_deg: float = 20.0):
     sign = np.sign(s["p"][0])
     p = sign * s["p"]
     dphi = sign * (s["phi"] - s["phi"][0])
-    fig = _figure((6.8, 4.6))
-    ax = fig.add_axes([0.02, 0.50, 0.96, 0.46])
+    fig = _figure((6.8, 4.3))
+    ax = fig.add_axes([0.02, 0.56, 0.96, 0.42])
     ax.axis("off")
     ax.set_aspect("equal")
     marks = [0.0, tau, 2.0 * tau, 4.0 * tau]
@@ -608,7 +608,7 @@ def roll_sketch(fc, *, p0_deg: float = 20.0):
             fontsize=9.5, va="top")
     ax.set_xlim(-1.3, 10.3)
     ax.set_ylim(-1.2, 1.25)
-    bx = _history_axes(fig, [0.1, 0.09, 0.86, 0.34])
+    bx = _history_axes(fig, [0.1, 0.1, 0.86, 0.38])
     _curve(bx, t, np.degrees(p), r"roll rate $p$ (deg/s)", color=MOMENT, ls="-", marker="o", markevery=30,
            gid="p", label_at=0.5 * tau)
     _curve(bx, t, np.degrees(dphi), r"bank gained $\Delta\phi$ (deg)", color=INK, ls="--", gid="phi",
@@ -688,16 +688,20 @@ def dutch_roll_sketch(fc, *, psi_amplitude_deg: float = 5.0):
     ax.set_aspect("equal")
     picks = np.linspace(0, np.searchsorted(t, T), 7).astype(int)
     xs = np.linspace(0.0, 10.5, len(picks))
-    ex = 2.0
+    ex = 3.0
     ax.plot([-0.8, 11.4], [0, 0], color=EARTH, ls=":", lw=1.2)
     for x, k in zip(xs, picks):
-        hd = -ex * s["psi"][k]
-        _draw_shapes(ax, [_place(sh, x, 0.0, hd, 1.5) for sh in _top_shapes()], z=3)
+        hd = -ex * s["psi"][k]  # heading psi from north; east is down the page
+        _draw_shapes(ax, [_place(sh, x - 0.2, 0.0, hd, 1.3) for sh in _top_shapes()], z=3)
+        ax.plot([x - 0.2, x - 0.2 + 1.3 * np.cos(hd)], [0.0, 1.3 * np.sin(hd)], color=INK, lw=1.3, zorder=5)
         vdir = -(ex * (s["psi"][k] + s["beta"][k]))  # the velocity: psi + beta from north
-        _arrow(ax, (x, 0.0), (x + 0.95 * np.cos(vdir), 0.95 * np.sin(vdir)), color=WIND, lw=1.8, head=10)
-        ax.text(x, -0.85, f"{t[k]:.1f} s", ha="center", va="top", fontsize=8.5)
-    ax.text(-0.8, 1.45, f"(a) Dutch roll of the B747, condition {fc.id}, seen from above: the nose swings\n"
-            "about the path (red arrows: the velocity); angles drawn twice as large", fontsize=9.5, va="top")
+        _arrow(ax, (x - 0.2, 0.0), (x - 0.2 + 1.1 * np.cos(vdir), 1.1 * np.sin(vdir)), color=WIND, lw=1.8,
+               head=10)
+        ax.text(x, -0.75, f"{t[k]:.1f} s\n" + rf"$\psi$ = {np.degrees(s['psi'][k]):+.1f}°", ha="center",
+                va="top", fontsize=8.5)
+    ax.text(-0.8, 1.45, f"(a) Dutch roll of the B747, condition {fc.id}, seen from above: the nose (black line)\n"
+            "swings about the path (red arrows: the velocity); angles drawn three times larger",
+            fontsize=9.5, va="top")
     ax.set_xlim(-0.9, 11.5)
     ax.set_ylim(-1.2, 1.5)
     # (b) right wing tip seen from the right side (nose to the right): forward = -(b/2) psi,
@@ -727,10 +731,10 @@ def dutch_roll_sketch(fc, *, psi_amplitude_deg: float = 5.0):
     note = fig.add_axes([0.52, 0.38, 0.46, 0.26])
     note.axis("off")
     note.text(0.0, 0.95, "\n".join([
-        "Phasing against the yaw angle ψ:",
+        "Phase against the yaw angle ψ:",
         f"• sideslip β: {ph_beta:+.0f}° (nearly opposite:",
         "  the nose swings, the path stays straight)",
-        f"• bank φ: {ph_phi:+.0f}°",
+        f"• bank φ: {'leads' if ph_phi > 0 else 'lags'} by {abs(ph_phi):.0f}°",
         f"• |φ| / |ψ| = {np.max(np.abs(c['phi'])) / np.max(np.abs(c['psi'])):.2f}",
         "",
         "The tip moves back when the nose",
