@@ -125,6 +125,10 @@ def test_phugoid_sketch_exchanges_speed_and_height_as_the_eigenvector_says():
     assert 60.0 < abs(_wrap(drawn_th)) < 120.0
     # alpha nearly constant: drawn on the scale of theta, it stays below a fifth of it
     assert np.max(np.abs(al)) < 0.2 * np.max(np.abs(th))
+    # and the energy balance of the drawn peaks: U0 u = g h (thrust and drag nearly balanced)
+    m = fig._smallpert_motion
+    u_peak, h_peak = np.max(np.abs(m.states["u"])), np.max(np.abs(m.states["h"]))
+    assert np.isclose(FC.U0 * u_peak, FC.g * h_peak, rtol=0.05)
 
 
 def test_short_period_sketch_is_at_constant_speed_with_alpha_moving():
@@ -189,3 +193,22 @@ def test_dutch_roll_ellipse_turns_the_way_the_eigenvector_phases_say():
 def test_mode_motion_names_a_bad_mode():
     with pytest.raises(ValueError, match="not 'wobble'"):
         dr.mode_motion(FC, "wobble", [0.0], amplitude=("u", 1.0))
+
+
+def test_every_drawing_in_the_chapters_has_a_caption_a_name_and_a_text_alternative():
+    import re
+
+    from smallpert.paths import project_root
+
+    cells = []
+    for md in sorted((project_root() / "chapters").glob("16-*.md")):
+        text = md.read_text(encoding="utf-8")
+        cells += [(md.name, c) for c in re.findall(r"```\{code-cell\}[^\n]*\n---\n(.*?)\n---\n(?:.*?)```", text, re.S)
+                  if "Drawing 16." in c]
+    assert len(cells) == 8
+    for name, meta in cells:
+        assert re.search(r'caption: "Drawing 16\.\d-\d\. ', meta), name
+        assert re.search(r"name: fig-drawing-[a-z-]+", meta), name
+        alt = re.search(r'alt: "([^"]+)"', meta)
+        assert alt and alt.group(1).count(". ") >= 1 and len(alt.group(1)) > 120, (name, meta[:80])
+        assert "tags: [remove-input]" in meta, name

@@ -322,7 +322,7 @@ def top_view(psi_deg: float = 25.0, beta_deg: float = 12.0):
     _rotation(ax, cg, 0.7, hd + 1.3, hd - 0.9, r"$r,\ \mathcal{N}$" "\n(nose right)",
               label_at=(1.2, 1.0), ha="left")
     # ailerons marked on the wings (their up/down deflection is drawn in the rear view)
-    for side, sgn in (("right", -1.0), ("left", 1.0)):
+    for sgn in (-1.0, 1.0):  # right wing (towards -y on this page), left wing
         tip = _place(np.array([(-0.23, sgn * 0.36), (-0.27, sgn * 0.40)]), angle=hd, scale=L)
         ax.plot(tip[:, 0], tip[:, 1], color=CONTROL, lw=3.0, solid_capstyle="butt", zorder=6)
     rt = _place(np.array([(-0.27, -0.40)]), angle=hd, scale=L)[0]
@@ -353,11 +353,10 @@ def rear_view(phi_deg: float = 20.0):
     bank = -phi  # right wing down: clockwise on this page
     _draw_shapes(ax, [_place(sh, angle=bank, scale=L) for sh in _rear_shapes()])
     # ailerons near the tips: small flaps, up on one side and down on the other
-    s = 0.85 / 2.0 * L
     dih = np.tan(6.0 * DEG)
     for sgn, name in ((1.0, "right"), (-1.0, "left")):
         up = AILERON_SIGN * sgn  # +1: trailing edge up
-        base = _place(np.array([(sgn * 0.36 * L / L, (-0.01 + 0.36 * dih))]), angle=bank, scale=L)[0]
+        base = _place(np.array([(sgn * 0.36, -0.01 + 0.36 * dih)]), angle=bank, scale=L)[0]
         nrm = np.array([np.cos(bank + np.pi / 2), np.sin(bank + np.pi / 2)])
         _arrow(ax, base, base + up * 0.55 * nrm, color=CONTROL, lw=2.2, head=12, gid=f"aileron-{name}")
         txt = base + up * 0.7 * nrm + np.array([0.0, 0.05 * up])
@@ -436,7 +435,7 @@ def mode_motion(fc, name: str, t, *, amplitude: tuple[str, float], decay: bool =
     X = np.real(np.outer(chi, np.exp(rate * t)))
     k = names.index(amplitude[0])
     X = X * (amplitude[1] / np.max(np.abs(X[k])))
-    st = dict(zip(names, X))
+    st = dict(zip(names, X, strict=True))
     if "w" in st:
         st["alpha"] = st["w"] / fc.U0
         st["h"] = -st["z_E"]
@@ -551,7 +550,7 @@ def short_period_sketch(fc, *, alpha_amplitude_deg: float = 3.0, exaggerate: flo
     picks = [int(np.argmin(np.abs(t - tm))) for tm in times if tm <= t_end]
     xs = np.linspace(0.6, 9.4, len(picks))
     gamma = s["theta"] - s["alpha"]
-    for x, k in zip(xs, picks):
+    for x, k in zip(xs, picks, strict=True):
         th = exaggerate * s["theta"][k]
         ga = exaggerate * gamma[k]
         _draw_shapes(ax, [_place(sh, x - 0.3, 0.0, th, 1.6) for sh in _side_shapes()], z=3)
@@ -595,7 +594,7 @@ def roll_sketch(fc, *, p0_deg: float = 20.0):
     ax.set_aspect("equal")
     marks = [0.0, tau, 2.0 * tau, 4.0 * tau]
     xs = np.linspace(0.0, 9.0, len(marks))
-    for x, tm in zip(xs, marks):
+    for x, tm in zip(xs, marks, strict=True):
         k = int(np.argmin(np.abs(t - tm)))
         bank = -dphi[k]
         _draw_shapes(ax, [_place(sh, x, 0.0, bank, 2.2) for sh in _rear_shapes()])
@@ -690,7 +689,7 @@ def dutch_roll_sketch(fc, *, psi_amplitude_deg: float = 5.0):
     xs = np.linspace(0.0, 10.5, len(picks))
     ex = 3.0
     ax.plot([-0.8, 11.4], [0, 0], color=EARTH, ls=":", lw=1.2)
-    for x, k in zip(xs, picks):
+    for x, k in zip(xs, picks, strict=True):
         hd = -ex * s["psi"][k]  # heading psi from north; east is down the page
         _draw_shapes(ax, [_place(sh, x - 0.2, 0.0, hd, 1.3) for sh in _top_shapes()], z=3)
         ax.plot([x - 0.2, x - 0.2 + 1.3 * np.cos(hd)], [0.0, 1.3 * np.sin(hd)], color=INK, lw=1.3, zorder=5)
