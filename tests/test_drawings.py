@@ -212,3 +212,17 @@ def test_every_drawing_in_the_chapters_has_a_caption_a_name_and_a_text_alternati
         alt = re.search(r'alt: "([^"]+)"', meta)
         assert alt and alt.group(1).count(". ") >= 1 and len(alt.group(1)) > 120, (name, meta[:80])
         assert "tags: [remove-input]" in meta, name
+
+
+def _luminance(hex_colour):
+    # WCAG 2.1 relative luminance of an sRGB colour
+    c = np.array([int(hex_colour[k:k + 2], 16) / 255.0 for k in (1, 3, 5)])
+    c = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    return float(c @ [0.2126, 0.7152, 0.0722])
+
+
+@pytest.mark.parametrize("name", ["INK", "BODY", "STAB", "WIND", "MOMENT", "CONTROL", "EARTH"])
+def test_every_line_and_label_colour_reads_on_white(name):
+    # WCAG AA for normal text: contrast ratio at least 4.5 against the white page
+    ratio = 1.05 / (_luminance(getattr(dr, name)) + 0.05)
+    assert ratio >= 4.5, (name, ratio)
