@@ -167,6 +167,19 @@ def test_spiral_sketch_decays_or_grows_with_the_spiral_root():
     assert dpsi[-1] > 0  # right wing down: the aircraft turns right
 
 
+def test_spiral_sketch_compares_a_condition_whose_spiral_diverges():
+    fc10 = load_aircraft("b747").condition("10")
+    fig = dr.spiral_sketch(FC, compare=fc10)
+    t, phi = _line(fig, "phi-compare")
+    A = lateral_matrices_6(primed_lateral_derivatives(lateral_derivatives(fc10)))[0]
+    w = np.linalg.eigvals(A)
+    real = w[(np.abs(w.imag) < 1e-9) & (np.abs(w) > 1e-9)].real
+    lam = real[np.argmin(np.abs(real))]
+    assert lam > 0  # condition 10 (Mach 0.9, 40,000 ft): the spiral diverges
+    assert np.isclose(phi[0], 10.0) and np.isclose(np.log(phi[-1] / phi[0]) / t[-1], lam, rtol=1e-6)
+    assert any("unstable spiral" in s for s in dr.figure_texts(fig))
+
+
 def test_dutch_roll_ellipse_turns_the_way_the_eigenvector_phases_say():
     fig = dr.dutch_roll_sketch(FC)
     x, y = _line(fig, "tip-ellipse")

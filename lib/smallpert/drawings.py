@@ -618,10 +618,12 @@ def roll_sketch(fc, *, p0_deg: float = 20.0):
     return fig
 
 
-def spiral_sketch(fc, *, phi0_deg: float = 10.0):
+def spiral_sketch(fc, *, phi0_deg: float = 10.0, compare=None):
     """The spiral mode of ``fc`` seen from above: the ground track and heading of an aircraft
     left with ``phi0_deg`` of bank and nobody at the controls, with the bank written along
-    the track; below, bank, heading change and sideslip. Stable or not, as the model says."""
+    the track; below, bank, heading change and sideslip. Stable or not, as the model says.
+    ``compare``, another flight condition, adds its bank in the same spiral mode below (gid
+    ``phi-compare``): a condition with the root of the other sign."""
     m0 = mode_motion(fc, "spiral", [0.0], amplitude=("phi", 1.0))
     lam = m0.eigenvalue.real
     t_end = min(4.0 * np.log(2.0) / abs(lam), 120.0)
@@ -656,11 +658,19 @@ def spiral_sketch(fc, *, phi0_deg: float = 10.0):
                  fontsize=9.5)
     bx = _history_axes(fig, [0.1, 0.08, 0.86, 0.32])
     _curve(bx, t, np.degrees(phi), r"bank $\phi$", color=INK, ls="-", marker="o", markevery=40, gid="phi",
-           label_at=0.1 * t_end)
+           label_at=0.22 * t_end)
     _curve(bx, t, np.degrees(dpsi), r"heading change $\Delta\psi$", color=STAB, ls="--", gid="psi",
            label_at=0.55 * t_end)
     _curve(bx, t, np.degrees(sign * s["beta"]), r"sideslip $\beta$", color=WIND, ls=":", lw=2.2, gid="beta",
            label_at=0.8 * t_end)
+    if compare is not None:
+        mc = mode_motion(compare, "spiral", t, amplitude=("phi", phi0_deg * DEG)).states
+        lc = mode_motion(compare, "spiral", [0.0], amplitude=("phi", 1.0)).eigenvalue.real
+        word = "stable" if lc < 0 else "unstable"
+        phic = mc["phi"] * (phi0_deg * DEG / mc["phi"][0])  # the same initial bank
+        _curve(bx, t, np.degrees(phic),
+               f"bank, condition {compare.id} ({word} spiral)", color=MOMENT, ls="-.", marker="s",
+               markevery=40, gid="phi-compare", label_at=0.04 * t_end)
     bx.set_ylabel("deg")
     fig._smallpert_motion = m  # noqa: SLF001
     return fig
