@@ -456,8 +456,8 @@ def _curve(ax, x, y, label, *, color, ls, marker=None, gid, label_at=None, marke
             mfc="white" if marker else None)
     if label_at is not None:
         k = int(np.clip(np.searchsorted(x, label_at), 0, len(x) - 1))
-        ax.annotate(label, (x[k], y[k]), xytext=(4, 6), textcoords="offset points", color=color,
-                    fontsize=9.5)
+        ax.annotate(label, (x[k], y[k]), xytext=(4, 7), textcoords="offset points", color=color,
+                    fontsize=9.5, zorder=8, bbox=dict(facecolor="white", edgecolor="none", alpha=0.85, pad=0.6))
 
 
 def _path_angles(ax, x, y):
