@@ -50,6 +50,8 @@ sphinx:
       default_mode: auto
     html_last_updated_fmt: "%d %B %Y"
     mathjax_path: mathjax/tex-svg-full.js
+    # An equation reference reads as the equation's own tag, "16.143" (book/_ext/math_tags.py).
+    math_eqref_format: "{number}"
     mathjax3_config:
       tex:
         macros:

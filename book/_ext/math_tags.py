@@ -6,6 +6,11 @@ and MathJax refuses ``\tag`` inside ``split``. For displays with a ``\tag`` this
 transform writes the delimiters itself (``nowrap``): ``\[ ... \]`` when every ``\\`` is
 inside an environment, else (rows at the top level) ``align*`` if the rows hold ``&``,
 ``gather*`` if not; amsmath and MathJax accept ``\tag`` on a row of both.
+
+A labelled display (MyST ``$$ ... \tag{16.143} $$ (eq-16-143)``) also takes its tag as its
+equation number: Sphinx would number it 1, 2, ... per page, and ``{eq}`eq-16-143``` would
+read "(1)". :class:`TagNumbers` gives the math domain the tag instead, so every reference
+reads "16.143" (``math_eqref_format``) and the display shows only MathJax's own tag.
 """
 
 from __future__ import annotations
@@ -13,6 +18,7 @@ from __future__ import annotations
 import re
 
 from docutils import nodes
+from sphinx.transforms import SphinxTransform
 from sphinx.transforms.post_transforms import SphinxPostTransform
 
 _TOKEN = re.compile(r"\\begin\{[^}]*\}|\\end\{[^}]*\}|\\\\|\\[{}&]|[{}&]")
@@ -42,6 +48,24 @@ def wrap_tagged(tex: str) -> str:
     return rf"\begin{{{env}}}{body}\end{{{env}}}"
 
 
+_TAG = re.compile(r"\\tag\{([^{}]*)\}")
+
+
+class TagNumbers(SphinxTransform):
+    """Read phase: a labelled display with one ``\\tag{...}`` is numbered by that tag."""
+
+    default_priority = 999  # after the MyST parser registered the label
+
+    def run(self, **kwargs) -> None:
+        equations = self.env.get_domain("math").data["objects"]
+        for node in self.document.findall(nodes.math_block):
+            label = node.get("label")
+            tags = _TAG.findall(node.astext())
+            if label and len(tags) == 1 and label in equations:
+                equations[label] = (self.env.docname, tags[0])
+                node["number"] = tags[0]
+
+
 class TaggedDisplays(SphinxPostTransform):
     default_priority = 900  # after myst-nb has chosen each output's mime type
     formats = ("html",)
@@ -56,5 +80,6 @@ class TaggedDisplays(SphinxPostTransform):
 
 
 def setup(app):
+    app.add_transform(TagNumbers)
     app.add_post_transform(TaggedDisplays)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
