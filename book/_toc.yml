@@ -15,4 +15,5 @@ chapters:
   - file: notebooks/16-9-flying-qualities
   - file: notebooks/16-exercises
   - file: notebooks/data-and-sources
+  - file: notebooks/instructors-checks-16-1-16-6
   - file: errata
