@@ -56,7 +56,7 @@ class TagNumbers(SphinxTransform):
 
     default_priority = 999  # after the MyST parser registered the label
 
-    def run(self, **kwargs) -> None:
+    def apply(self, **kwargs) -> None:
         equations = self.env.get_domain("math").data["objects"]
         for node in self.document.findall(nodes.math_block):
             label = node.get("label")
