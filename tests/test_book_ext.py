@@ -31,3 +31,27 @@ def test_escaped_braces_and_ampersands_do_not_count():
 
 def test_blank_line_separated_equations_become_rows():
     assert wrap_tagged("a = b\n\nc = d \\tag{4}") == r"\begin{gather*}a = b \\ c = d \tag{4}\end{gather*}"
+
+
+def test_labelled_tagged_display_is_numbered_and_linked_by_its_tag(tmp_path):
+    """A MyST display `$$ ... \\tag{16.143} $$ (eq-16-143)` keeps MathJax's tag as its only
+    number, and {eq}`eq-16-143` on another page reads "16.143" (not Sphinx's "(1)")."""
+    from sphinx.application import Sphinx
+
+    src = tmp_path / "src"
+    src.mkdir()
+    ext = Path(__file__).resolve().parents[1] / "book" / "_ext"
+    (src / "conf.py").write_text(
+        f"import sys; sys.path.insert(0, {str(ext)!r})\n"
+        "extensions = ['myst_parser', 'math_tags']\n"
+        "myst_enable_extensions = ['dollarmath', 'amsmath']\n"
+        "math_eqref_format = '{number}'\n")
+    (src / "index.md").write_text("# A\n\n```{toctree}\nb\n```\n\nBefore\n\n$$\nx = 1\n\\tag{16.143}\n$$ (eq-16-143)\n")
+    (src / "b.md").write_text("# B\n\nSee {eq}`eq-16-143`.\n")
+    app = Sphinx(str(src), str(src), str(tmp_path / "out"), str(tmp_path / "doctree"), "html",
+                 status=None, warning=None, freshenv=True)
+    app.build()
+    a = (tmp_path / "out" / "index.html").read_text()
+    b = (tmp_path / "out" / "b.html").read_text()
+    assert 'id="equation-eq-16-143"' in a and 'class="eqno"' not in a
+    assert '<a class="reference internal" href="index.html#equation-eq-16-143">16.143</a>' in b
