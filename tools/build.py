@@ -489,6 +489,19 @@ def execute(names: list[str], state: dict, hashes: Hashes, jobs: int, fresh: boo
     return status[0]
 
 
+def shows_outputs(name: str, state: dict) -> bool:
+    """Whether chapter ``name`` reads what other chapters published (book/...): an instructors'
+    page, or any chapter whose last run read a published table (smallpert.book.published_table)."""
+    inputs = state.get(name, {}).get("inputs", {})
+    return name.startswith("instructors-") or any(f.startswith("book/") for f in inputs)
+
+
+def announce_and_execute(names: list[str], state: dict, hashes: Hashes, args) -> int:
+    print(f"build: executing {len(names)} chapter(s), {min(args.jobs, len(names))} at a time: "
+          f"{', '.join(names)}", flush=True)
+    return execute(names, state, hashes, args.jobs, args.fresh_kernels)
+
+
 def lock_tree():
     """Hold ``book/.build.lock``; wait (saying so) while another build of this tree runs."""
     import fcntl
@@ -545,11 +558,21 @@ def main(argv=None) -> int:
                 print(line)
             return 0
         status = 0
-        if todo:
-            print(f"build: executing {len(todo)} chapter(s), {min(args.jobs, len(todo))} at a time: "
-                  f"{', '.join(todo)}", flush=True)
-            status = execute(todo, state, hashes, args.jobs, args.fresh_kernels)
-        else:
+        # Pages that show what other chapters published (the instructors' checks read their
+        # tables): after those chapters, and again whenever a table they read has changed.
+        first = [n for n in todo if not shows_outputs(n, state)]
+        later = [n for n in todo if shows_outputs(n, state)]
+        if first:
+            status = announce_and_execute(first, state, hashes, args)
+        if status == 0:
+            for f in [f for f in hashes if f.startswith("book/")]:
+                del hashes[f]  # what the first chapters published, hashed again
+            if not args.chapters and not args.all:
+                later += [n for n in names if n not in later and shows_outputs(n, state)
+                          and is_stale(n, state, hashes)]
+            if later:
+                status = announce_and_execute(later, state, hashes, args)
+        if not todo:
             print("build: every chapter is up to date")
         # Notebooks of chapters that no longer exist go away with their figures and tables.
         for nb in NOTEBOOKS.glob("*.ipynb"):

@@ -20,10 +20,11 @@ import re
 from pathlib import Path
 from typing import Iterable, Sequence
 
-from .paths import book_dir
+from .datafiles import record_read
+from .paths import book_dir, project_root
 
 __all__ = ["Chapter", "ERRATA_COLUMNS", "MODE_WORDS", "Table", "errata_files", "mode_words",
-           "reproducible_svg", "write_errata"]
+           "published_table", "reproducible_svg", "write_errata"]
 
 # How a table a student reads names a mode: words, never the library's identifiers.
 MODE_WORDS = {
@@ -132,6 +133,18 @@ def reproducible_svg(svg: str, prefix: str) -> str:
     scales = _SVG_SCALE.findall(svg)
     out = [_SVG_NUMBER.sub(_round_number, part) for part in parts]
     return "".join(p + s for p, s in zip(out, scales + [""]))
+
+
+def published_table(chapter: str, stem: str) -> str:
+    """The Markdown of table ``stem`` as chapter ``chapter`` published it in ``book/tables``
+    (not this build's staging folder): for a page that shows other chapters' results, such as
+    the instructors' checks. The read is recorded, so the build runs that page again, after the
+    other chapters, whenever the table changes (tools/build.py)."""
+    path = project_root() / "book" / "tables" / chapter / f"{stem}.md"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: chapter {chapter!r} has published no table {stem!r} (build it first)")
+    record_read(path)
+    return path.read_text(encoding="utf-8")
 
 
 class Chapter:

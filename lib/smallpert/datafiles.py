@@ -18,7 +18,7 @@ from pathlib import Path
 
 from .errors import DataError
 
-__all__ = ["read_toml", "resolve", "loaded_files", "record_listing", "MAX_BYTES"]
+__all__ = ["read_toml", "resolve", "loaded_files", "record_listing", "record_read", "MAX_BYTES"]
 
 MAX_BYTES = 1_000_000  # the largest data file is about 10 kB
 _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,63}")
@@ -90,6 +90,12 @@ def record_listing(folder: Path) -> None:
     """Note that this process listed ``folder`` (the build then re-executes the chapter when a
     file is added to it or removed, not only when a file it read changes)."""
     _LOADED.add(str(Path(folder).resolve()))
+
+
+def record_read(path: Path) -> None:
+    """Note that this process read ``path`` (a file that is not a data file, e.g. a table another
+    chapter published): the build then re-executes the chapter when that file changes."""
+    _LOADED.add(str(Path(path).resolve()))
 
 
 def loaded_files() -> list[str]:
