@@ -83,9 +83,8 @@ def test_page_runs_after_the_chapters_it_shows_and_when_their_tables_change(buil
     assert state["instructors-x"]["inputs"]["book/tables/a/t.md"] == b.sha256(b.BOOK / "tables" / "a" / "t.md")
 
 
-def test_shows_outputs():
-    sys.path.insert(0, str(ROOT / "tools"))
-    import build as b
+def test_shows_outputs(build):
+    b = build
 
     assert b.shows_outputs("instructors-checks", {})
     assert b.shows_outputs("p", {"p": {"inputs": {"book/tables/a/t.md": "h"}}})
