@@ -1,238 +1,280 @@
-"""Grade homework submissions: each notebook runs in its own sandbox, the tests outside.
+"""Grade homework submissions: each notebook's code runs in its own sandbox, the tests here.
 
-    python tools/grade.py SUBMISSIONS GRADES.csv [--feedback DIR] [--unsafe]
+    python tools/grade.py SUBMISSIONS GRADES.csv [--roster ROSTER.csv] [--jobs N] [limits]
 
-For every ``*.ipynb`` in SUBMISSIONS (the exercise is found from the notebook's checker
-cell, the student id from its ``STUDENT_ID = "..."`` line):
+Identity and exercise (see the README, "For instructors"):
 
-1. an unmodified release scores zero without running;
-2. otherwise the notebook is executed in a bubblewrap sandbox (no network, read-only view of
-   the machine, the pack's hidden tests, solutions, git store, the submissions and the grades
-   masked, a private /tmp, memory limit by prlimit, wall clock per cell and per notebook,
-   output cap). At the end of the run its declared answer variables are exported as data
-   (``.npz`` of numbers and strings, loaded here with ``allow_pickle=False``);
-3. the tests of ``book/homework/autograder/ex16-N.json`` run here, in this clean process that
-   never imports the student's code, on that data and references computed by
-   ``smallpert.homework`` for the student's variant.
+- with ``--roster`` (``make grade ROSTER=roster.csv``), the student is the one the submission's
+  place names, looked up in the roster (CSV with a ``student_id`` column; optional ``name``,
+  ``lms_id`` and ``section``). Three layouts are recognised, per file:
+  nbgrader's ``SUBMISSIONS/<student_id>/<assignment>/<notebook>.ipynb`` (the assignment is
+  the exercise, e.g. ``ex16-6``); Canvas's bulk download ``<name>_<userid>_<submissionid>_<file>``
+  (``<name>_LATE_...`` too; ``userid`` is the roster's ``lms_id``); and
+  ``<student_id>_<exercise>.ipynb``. The ``STUDENT_ID`` the notebook declares is read from
+  the kernel after the run and a mismatch is flagged;
+- without a roster the declared ``STUDENT_ID`` (as the kernel set it) is the identity,
+  flagged as self-declared.
 
-The CSV has one row per test: notebook, exercise, student_id, variant, test, points,
-max_points, status; DIR gets one feedback text file per notebook. Without bubblewrap the
-grader refuses to run unless ``--unsafe`` (``make grade UNSAFE=1``).
+An empty, ``default``, over-long (> 64 characters), malformed or (with a roster) unknown id
+is refused with its reason, and so is a notebook whose checker names another exercise than
+its file name or folder, a symlink, anything but a regular file, or a file over 5 MB. A
+refused or unreadable notebook keeps its exercise's maximum with 0 points.
+
+Before grading, every autograder file used is compared with what its master
+(``chapters/homework/ex16-N.md``) gives: a tampered file stops the run (exit 2).
+
+Each notebook runs in a bubblewrap sandbox in its own cgroup (``tools/grade_sandbox.py``);
+the grader drives the kernel from outside and keeps its own log, so nothing the notebook
+writes is read back. The tests of ``book/homework/autograder/ex16-N.json`` run in this
+process on the answers the kernel exported after its last completed cell.
+
+Outputs, written after every notebook (so a crash loses nothing and a rerun resumes from
+``GRADES.journal.jsonl``, skipping notebooks already graded with the same file, autograder
+file and settings):
+
+- ``GRADES.csv``: one row per test (notebook, exercise, student_id, variant, test, points,
+  max_points, status);
+- ``GRADES-students.csv``: one row per student, a column per exercise, the total and the
+  flags (``Student, ID, SIS User ID, Section, ex16-1, ..., Total, Flags``: Canvas's
+  gradebook import layout; Moodle maps ``SIS User ID`` as the identifier);
+- ``GRADES-feedback/``: one text file per notebook;
+- flags: ids that appear twice, declared/roster mismatches, refusals, calls of forbidden
+  functions (found by scanning the code), and code similar to the official solution or to
+  another student's (copydetect, threshold ``--similarity``).
+
+Every cell that starts with ``=``, ``+``, ``-``, ``@`` (or a tab or carriage return) is
+prefixed with ``'`` so that no spreadsheet evaluates it.
 """
 
 from __future__ import annotations
 
 import argparse
+import ast
 import csv
+import hashlib
 import io
 import json
 import os
 import re
-import shutil
-import subprocess
+import stat
 import sys
 import tempfile
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import redirect_stdout
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import grade_sandbox as sandbox  # noqa: E402
+from grade_sandbox import Limits  # noqa: E402,F401 - part of this tool's interface
+
 ROOT = Path(__file__).resolve().parents[1]
 AUTOGRADER = ROOT / "book" / "homework" / "autograder"
-SECRET = [ROOT / "book" / "homework" / "autograder", ROOT / "book" / "homework" / "solutions",
-          ROOT / "chapters" / "homework", ROOT / "tests"]
-STUDENT_ID = re.compile(r"""^STUDENT_ID\s*=\s*(["'])([^"'\n]{0,64})\1""", re.M)
-EXERCISE = re.compile(r"""Checker\(\s*["'](ex16-\d)["']""")
-MAX_ANSWERS = 20_000_000  # bytes of exported answers accepted
+SOLUTIONS = ROOT / "book" / "homework" / "solutions"
+MASTERS = ROOT / "chapters" / "homework"
+EXERCISE_NAME = re.compile(r"ex16-\d+")
+EXERCISE = re.compile(r"""Checker\(\s*["'](ex16-\d+)["']""")
+CANVAS = re.compile(r"^(?P<name>[A-Za-z0-9-]+?)(?:_LATE)?_(?P<uid>\d+)_(?P<sub>\d+)_(?P<file>.+)$")
+FLAT = re.compile(r"^(?P<sid>[^_]+)_(?P<ex>ex16-\d+)(?:[-_ ].*)?\.ipynb$")
+ID_OK = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._@+-]*$")
+MAX_ID = 64
+MAX_NOTEBOOK = 5 << 20  # bytes
+# Calls a submission must not make (flagged, not refused: the sandbox already keeps them
+# harmless). An autograder file may add its own under "forbidden_calls".
+FORBIDDEN = {"eval", "exec", "compile", "__import__", "globals", "vars", "setattr", "delattr", "reference",
+             "_refs", "_references", "system", "popen", "Popen", "run", "check_output", "import_module",
+             "get_referents", "get_objects", "getsource", "loads"}
+FORBIDDEN_MODULES = {"os", "subprocess", "ctypes", "importlib", "gc", "inspect", "pickle", "marshal", "socket",
+                     "shutil", "sys", "builtins"}
+SIMILARITY = 0.8  # copydetect similarity (0-1) from which two submissions are flagged
+FIELDS = ["notebook", "exercise", "student_id", "variant", "test", "points", "max_points", "status"]
 
 
-class Limits:
-    def __init__(self, cell=60.0, notebook=180.0, memory_mb=3072, output_mb=2.0):
-        self.cell, self.notebook, self.memory_mb, self.output_mb = cell, notebook, memory_mb, output_mb
+class Refused(Exception):
+    """A submission the grader does not run; the message is the reason."""
 
 
-# --- inside the sandbox ---------------------------------------------------------------------
+# --- CSV -----------------------------------------------------------------------------------------
 
-EXPORT = """
-def __export(names, path):
-    import numpy
-    out, kinds = {}, {}
-    g = globals()
-    for n in names:
-        if n not in g or g[n] is Ellipsis or g[n] is None:
-            continue
-        try:
-            a = numpy.asarray(g[n])
-        except Exception:
-            continue
-        if a.dtype.kind in "biufcU" and a.size <= 1_000_000:
-            out[n] = a
-    numpy.savez(path, **out)
-__export(%r, %r)
-"""
+def cell(v):
+    """A CSV cell no spreadsheet evaluates (OWASP's rule for formula injection)."""
+    if isinstance(v, str) and v[:1] in ("=", "+", "-", "@", "\t", "\r"):
+        return "'" + v
+    return v
 
 
-def execute_in_sandbox(nb_path: str, out_dir: str, names: list[str], cell_timeout: float, output_cap: int) -> int:
-    """Run inside the sandbox: execute the notebook cell by cell (errors do not stop it),
-    then export the answers. Writes out_dir/log.json and out_dir/answers.npz."""
+def write_csv(path: Path, fields: list[str], rows: list[dict]) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    with open(tmp, "w", newline="", encoding="utf-8") as fh:
+        w = csv.DictWriter(fh, fieldnames=fields, lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: cell(r.get(k, "")) for k in fields})
+    os.replace(tmp, path)
+
+
+# --- the autograder files, checked against their masters -----------------------------------------
+
+_VERIFIED: dict[str, dict] = {}
+_VERIFY_LOCK = threading.Lock()
+
+
+def verified_spec(ex: str) -> dict:
+    """The autograder file of ``ex``, after checking that its tests, points and answer names
+    are what the master gives (a file changed by hand or by a submission is refused)."""
+    with _VERIFY_LOCK:
+        if ex in _VERIFIED:
+            return _VERIFIED[ex]
+        path = AUTOGRADER / f"{ex}.json"
+        master = MASTERS / f"{ex}.md"
+        if not path.is_file() or path.is_symlink():
+            raise Refused(f"unknown exercise {ex!r} (no autograder file {path.relative_to(ROOT)})")
+        spec = json.loads(path.read_text())
+        if master.is_file():
+            import homework as hw
+
+            from smallpert.homework import ANSWERS
+
+            want = hw.tests_of(hw.read_master(master))
+            got = [{k: t.get(k) for k in ("test", "points", "code")} for t in spec.get("tests", [])]
+            want = [{k: t.get(k) for k in ("test", "points", "code")} for t in want]
+            problems = []
+            if got != want:
+                diff = next((w["test"] for g, w in zip(got, want) if g != w), None) or "the number of tests"
+                problems.append(f"its tests differ from the master's ({diff})")
+            if spec.get("exercise") != ex:
+                problems.append(f"it names exercise {spec.get('exercise')!r}")
+            if ex in ANSWERS and list(spec.get("answers", [])) != list(ANSWERS[ex]):
+                problems.append("its answer names differ from smallpert.homework.ANSWERS")
+            if problems:
+                raise SystemExit(f"grade: {path.relative_to(ROOT)} does not match {master.relative_to(ROOT)}: "
+                                 f"{'; '.join(problems)}. Rebuild it with `make homework` "
+                                 f"(python tools/homework.py --all {ex}) before grading.")
+        _VERIFIED[ex] = spec
+        return spec
+
+
+# --- roster and identity -------------------------------------------------------------------------
+
+def load_roster(path: Path) -> tuple[dict, dict]:
+    """{student_id: row}, {lms_id: student_id}; exit 2 with the reason on a bad file."""
+    try:
+        rows = list(csv.DictReader(open(path, newline="", encoding="utf-8-sig")))
+    except OSError as exc:
+        raise SystemExit(f"grade: cannot read the roster {path}: {exc.strerror}") from None
+    if not rows or "student_id" not in rows[0]:
+        raise SystemExit(f"grade: the roster {path} has no 'student_id' column (columns: student_id, and "
+                         "optionally name, lms_id, section)")
+    by_id, by_lms = {}, {}
+    for n, r in enumerate(rows, start=2):
+        sid = (r.get("student_id") or "").strip()
+        why = id_problem(sid)
+        if why:
+            raise SystemExit(f"grade: roster {path}, line {n}: student_id {sid!r}: {why}")
+        if sid in by_id:
+            raise SystemExit(f"grade: roster {path}, line {n}: student_id {sid!r} appears twice")
+        by_id[sid] = r
+        if (r.get("lms_id") or "").strip():
+            by_lms[r["lms_id"].strip()] = sid
+    return by_id, by_lms
+
+
+def id_problem(sid) -> str | None:
+    if not isinstance(sid, str) or not sid.strip():
+        return "the student id is empty (set STUDENT_ID to your own id)"
+    if sid.strip().lower() == "default":
+        return "'default' is not a student id (its variant's answers are printed in the book)"
+    if len(sid) > MAX_ID:
+        return f"the student id is {len(sid)} characters long (at most {MAX_ID})"
+    if not ID_OK.match(sid):
+        return "the student id has characters other than letters, digits and . _ @ + -"
+    return None
+
+
+def place(rel: Path, by_lms: dict) -> dict:
+    """What the submission's place says: student id, exercise, layout."""
+    parts = rel.parts
+    if len(parts) >= 3:
+        return dict(layout="nbgrader", student_id=parts[-3], exercise=parts[-2])
+    name = parts[-1]
+    m = CANVAS.match(name)
+    if m:
+        ex = EXERCISE_NAME.search(m["file"])
+        return dict(layout="canvas", student_id=by_lms.get(m["uid"]), lms_id=m["uid"],
+                    exercise=ex[0] if ex else None)
+    m = FLAT.match(name)
+    if m:
+        return dict(layout="flat", student_id=m["sid"], exercise=m["ex"])
+    ex = EXERCISE_NAME.search(name)
+    return dict(layout="name", student_id=None, exercise=ex[0] if ex else None)
+
+
+def read_notebook(path: Path):
+    """The notebook, opened without following links, regular files only, size-checked."""
     import nbformat
-    from nbclient import NotebookClient
-    from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
 
-    class Capped(NotebookClient):
-        total = 0
-        flooded = False
-
-        def output(self, outs, msg, display_id, cell_index):
-            content = msg.get("content", {})
-            size = len(json.dumps(content.get("text", "") or content.get("data", "")))
-            Capped.total += size
-            if Capped.total > output_cap:
-                Capped.flooded = True
-                return None
-            return super().output(outs, msg, display_id, cell_index)
-
-    nb = nbformat.read(nb_path, as_version=4)
-    log = {"cells": [], "events": []}
-    nb.cells = [c for c in nb.cells if c.get("cell_type") == "code"]
-    nb.cells.append(nbformat.v4.new_code_cell(EXPORT % (names, os.path.join(out_dir, "answers.npz"))))
-    client = Capped(nb, timeout=cell_timeout, kernel_name="python3", allow_errors=True, record_timing=False,
-                    interrupt_on_timeout=True, extra_arguments=["--IPKernelApp.log_level=CRITICAL"])
-
-    def save():
-        tmp = os.path.join(out_dir, "log.json.tmp")
-        with open(tmp, "w") as fh:
-            json.dump(log, fh)
-        os.replace(tmp, os.path.join(out_dir, "log.json"))
-
-    with client.setup_kernel():
-        for i, cell in enumerate(nb.cells):
-            t0 = time.monotonic()
-            try:
-                client.execute_cell(cell, i)
-                status = "ok"
-                if any(o.get("output_type") == "error" for o in cell.get("outputs", [])):
-                    err = next(o for o in cell.outputs if o.get("output_type") == "error")
-                    status = f"error: {err.get('ename')}: {str(err.get('evalue'))[:200]}"
-            except CellTimeoutError:
-                status = f"timeout: the cell ran longer than {cell_timeout:g} s and was interrupted"
-            except DeadKernelError:
-                log["events"].append(f"the kernel died (or exited) in code cell {i + 1}")
-                log["cells"].append(dict(cell=i, status="kernel died"))
-                save()
-                return 0
-            except CellExecutionError as exc:
-                status = f"error: {str(exc)[:200]}"
-            if Capped.flooded and not log.get("flooded"):
-                log["events"].append(f"the output passed the cap of {output_cap} bytes in code cell {i + 1}; "
-                                     "everything printed from there on was discarded")
-                log["flooded"] = True
-            log["cells"].append(dict(cell=i, status=status, seconds=round(time.monotonic() - t0, 2)))
-            save()
-    log["exported"] = os.path.exists(os.path.join(out_dir, "answers.npz"))
-    save()
-    return 0
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+    except OSError as exc:
+        if path.is_symlink():
+            raise Refused("the submission is a symbolic link; hand in the notebook itself") from None
+        raise Refused(f"the submission cannot be opened ({exc.strerror})") from None
+    with os.fdopen(fd, "rb") as fh:
+        st = os.fstat(fh.fileno())
+        if not stat.S_ISREG(st.st_mode):
+            raise Refused("the submission is not a regular file")
+        if st.st_size > MAX_NOTEBOOK:
+            raise Refused(f"the submission is {st.st_size} bytes, more than the {MAX_NOTEBOOK} accepted")
+        data = fh.read(MAX_NOTEBOOK + 1)
+    try:
+        return nbformat.reads(data.decode("utf-8"), as_version=4), data
+    except Exception as exc:  # noqa: BLE001 - any parse failure is the same reason
+        raise Refused(f"not a readable notebook ({type(exc).__name__})") from None
 
 
-# --- outside: the sandbox command ------------------------------------------------------------
-
-def sandbox_available() -> str | None:
-    bwrap = shutil.which("bwrap")
-    if not bwrap:
-        return None
-    probe = subprocess.run([bwrap, "--unshare-all", "--ro-bind", "/", "/", "--dev", "/dev", "true"],
-                           capture_output=True)
-    return bwrap if probe.returncode == 0 else None
+def code_of(nb) -> list[str]:
+    return [c.get("source", "") for c in nb.cells if c.get("cell_type") == "code"]
 
 
-def git_dirs() -> list[Path]:
-    out = []
-    for arg in ("--git-common-dir", "--git-dir"):
-        r = subprocess.run(["git", "-C", str(ROOT), "rev-parse", arg], capture_output=True, text=True)
-        if r.returncode == 0:
-            p = Path(r.stdout.strip())
-            out.append(p if p.is_absolute() else (ROOT / p).resolve())
-    return out
+def forbidden_calls(code: str, extra=()) -> list[str]:
+    """Names of forbidden functions called, and forbidden modules imported, in the code."""
+    bad = FORBIDDEN | set(extra)
+    found = set()
+    src = "\n".join(line for line in code.splitlines() if not line.lstrip().startswith(("%", "!")))
+    try:
+        tree = ast.parse(src)
+    except SyntaxError:
+        return []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call):
+            f = node.func
+            name = f.id if isinstance(f, ast.Name) else f.attr if isinstance(f, ast.Attribute) else None
+            if name in bad:
+                found.add(f"{name}()")
+        elif isinstance(node, ast.Attribute) and node.attr in ("_refs", "_cache", "__globals__", "__closure__"):
+            found.add(f".{node.attr}")
+        elif isinstance(node, (ast.Import, ast.ImportFrom)):
+            mods = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""]
+            found |= {f"import {m}" for m in mods if m.split(".")[0] in FORBIDDEN_MODULES}
+    return sorted(found)
 
 
-def warm_matplotlib() -> Path:
-    """A matplotlib config folder with its font cache built (read-only in the sandbox):
-    building it afresh in every sandbox would cost seconds per notebook."""
-    d = ROOT / ".cache" / "grade-matplotlib"
-    if not any(d.glob("fontlist-*.json")):
-        d.mkdir(parents=True, exist_ok=True)
-        subprocess.run([sys.executable, "-c", "import matplotlib.font_manager"], check=False,
-                       env=dict(os.environ, MPLCONFIGDIR=str(d)), capture_output=True)
-    return d
+_RELEASE_CALLS: dict[str, set] = {}
 
 
-def sandbox_command(bwrap: str, work: Path, hide: list[Path], limits: Limits, inner: list[str]) -> list[str]:
-    cmd = [bwrap, "--unshare-all", "--die-with-parent", "--new-session", "--ro-bind", "/", "/",
-           "--dev", "/dev", "--proc", "/proc", "--tmpfs", "/tmp", "--tmpfs", "/run"]
-    # The private /tmp and /run would also hide the pack and its environment when they live
-    # there (a clone in /tmp, as CI may make): show those again, read-only, before hiding.
-    for keep in sorted({ROOT.resolve(), Path(sys.prefix).resolve(), Path(sys.base_prefix).resolve()}):
-        if keep.parts[1:2] in (("tmp",), ("run",)):
-            cmd += ["--ro-bind", str(keep), str(keep)]
-    for p in hide:
-        if p.is_dir():
-            cmd += ["--tmpfs", str(p)]
-        elif p.is_file():
-            cmd += ["--ro-bind", "/dev/null", str(p)]
-    cmd += ["--bind", str(work), "/tmp/work", "--chdir", "/tmp/work", "--setenv", "HOME", "/tmp/work",
-            "--setenv", "TMPDIR", "/tmp", "--setenv", "JUPYTER_RUNTIME_DIR", "/tmp/rt",
-            "--setenv", "IPYTHONDIR", "/tmp/ipython", "--setenv", "MPLBACKEND", "agg"]
-    mpl = warm_matplotlib()
-    cmd += ["--ro-bind", str(mpl), "/tmp/mpl", "--setenv", "MPLCONFIGDIR", "/tmp/mpl"]
-    mem = str(limits.memory_mb * 1024 * 1024)
-    return cmd + ["prlimit", f"--as={mem}", "--"] + inner
+def release_calls(ex: str) -> set:
+    """What the release itself calls is not the student's doing."""
+    if ex not in _RELEASE_CALLS:
+        import nbformat
+
+        p = ROOT / "book" / "homework" / "student" / f"{ex}.ipynb"
+        code = "\n".join(code_of(nbformat.read(p, as_version=4))) if p.is_file() else ""
+        _RELEASE_CALLS[ex] = set(forbidden_calls(code))
+    return _RELEASE_CALLS[ex]
 
 
-def run_submission(nb_path: Path, names: list[str], limits: Limits, bwrap: str | None, hide: list[Path]) -> dict:
-    """Execute one submission (sandboxed unless bwrap is None); returns its log and answers."""
-    import numpy as np
-
-    with tempfile.TemporaryDirectory(prefix="grade-") as tmp:
-        work = Path(tmp)
-        shutil.copy(nb_path, work / "submission.ipynb")
-        inner_dir = "/tmp/work" if bwrap else str(work)
-        inner = [sys.executable, str(Path(__file__).resolve()), "_execute", f"{inner_dir}/submission.ipynb", inner_dir,
-                 json.dumps(names), str(limits.cell), str(int(limits.output_mb * 1e6))]
-        cmd = sandbox_command(bwrap, work, hide, limits, inner) if bwrap else inner
-        events = []
-        try:
-            with open(work / "stdout.txt", "wb") as out:
-                proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                        start_new_session=True, cwd=work)
-                try:
-                    proc.wait(timeout=limits.notebook)
-                except subprocess.TimeoutExpired:
-                    os.killpg(proc.pid, 9)
-                    proc.wait()
-                    events.append(f"the notebook ran longer than {limits.notebook:g} s and was stopped")
-        finally:
-            pass
-        log = {}
-        try:
-            log = json.loads((work / "log.json").read_text())
-        except (OSError, ValueError):
-            events.append("the notebook could not be executed (no execution log)")
-        answers = {}
-        f = work / "answers.npz"
-        if f.is_file() and f.stat().st_size <= MAX_ANSWERS:
-            try:
-                with np.load(f, allow_pickle=False) as z:
-                    answers = {k: z[k] for k in z.files if k in names}
-            except Exception as exc:  # noqa: BLE001 - a corrupt file is the student's zero
-                events.append(f"the exported answers could not be read ({type(exc).__name__})")
-        elif f.exists():
-            events.append("the exported answers were too large and were ignored")
-        else:
-            events.append("no answers were exported (the run did not reach its end)")
-        return dict(log=log, events=events + log.get("events", []), answers=answers)
-
-
-# --- the tests, in this process ----------------------------------------------------------------
+# --- the tests, in this process -------------------------------------------------------------------
 
 def run_tests(spec: dict, student_id: str, answers: dict) -> list[dict]:
     import math
@@ -265,123 +307,374 @@ def run_tests(spec: dict, student_id: str, answers: dict) -> list[dict]:
     return rows
 
 
-def identify(nb_path: Path):
-    import nbformat
-
-    try:
-        nb = nbformat.read(nb_path, as_version=4)
-    except Exception as exc:  # noqa: BLE001
-        return None, "", None, f"not a readable notebook ({type(exc).__name__})"
-    code = "\n".join(c.get("source", "") for c in nb.cells if c.get("cell_type") == "code")
-    m = EXERCISE.search(code)
-    sid = STUDENT_ID.search(code)
-    return (m[1] if m else None), (sid[2] if sid else ""), nb, None
-
-
-def execute_one(nb_path: Path, limits: Limits, bwrap, hide):
-    """The part that runs the student's code (in a sandbox); safe to run two at a time."""
-    sys.path.insert(0, str(ROOT / "tools"))
-    from homework import code_fingerprint
-
-    ex, sid, nb, problem = identify(nb_path)
-    if ex is not None and not (AUTOGRADER / f"{ex}.json").is_file():
-        ex, problem = None, f"unknown exercise {ex!r} (no autograder file)"
-    if ex is None:
-        return ex, sid, problem, None
-    spec = json.loads((AUTOGRADER / f"{ex}.json").read_text())
-    if code_fingerprint(nb) == spec["release_fingerprint"]:
-        return ex, sid, None, dict(events=["submitted unmodified: every test scores zero"], answers={}, log={})
-    return ex, sid, None, run_submission(nb_path, spec["answers"], limits, bwrap, hide)
-
-
-def safely(fn, nb_path, *args):
-    try:
-        return fn(nb_path, *args)
-    except Exception as exc:  # noqa: BLE001 - one broken submission must not stop the others
-        return None, "", f"could not be graded ({type(exc).__name__}: {exc})", None
-
-
-def grade_one(nb_path: Path, executed) -> tuple[list[dict], str]:
-    """Score one executed submission: tests in this process (one at a time: they capture stdout)."""
-    ex, sid, problem, res = executed
-    if ex is None:
-        return [dict(notebook=nb_path.name, exercise="?", student_id=sid, variant="", test="(notebook)", points=0.0,
-                     max_points=0.0, status=problem or "no exercise found (the Checker cell is missing)")], \
-            f"{nb_path.name}: {problem or 'no exercise found'}\n"
-    spec = json.loads((AUTOGRADER / f"{ex}.json").read_text())
+def variant_of(ex: str, sid: str):
     from smallpert.homework import variant_index
 
-    vidx = variant_index(ex, sid)
-    head = [f"{nb_path.name}: exercise {ex}, student id {sid!r}, variant {vidx}"]
-    rows = run_tests(spec, sid, res["answers"])
-    for e in res["events"]:
-        head.append(f"note: {e}")
-    for c in res.get("log", {}).get("cells", []):
-        if c["status"] != "ok":
-            head.append(f"code cell {c['cell'] + 1}: {c['status']}")
-    lines = head + [f"[{r['points']:g}/{r['max_points']:g}] {r['test']}: {r['message']}" for r in rows]
-    total = sum(r["points"] for r in rows)
-    lines.append(f"total {total:g}/{sum(r['max_points'] for r in rows):g}")
-    status = "; ".join(res["events"]) or "graded"
-    out = [dict(notebook=nb_path.name, exercise=ex, student_id=sid, variant=vidx, test=r["test"], points=r["points"],
-                max_points=r["max_points"], status=status) for r in rows]
-    return out, "\n".join(lines) + "\n"
+    try:
+        return variant_index(ex, sid)
+    except (KeyError, ValueError) as exc:
+        raise Refused(f"no variant for id {sid!r} ({exc})") from None
+
+
+# --- one submission --------------------------------------------------------------------------------
+
+class Grader:
+    def __init__(self, args, roster, by_lms):
+        self.args, self.roster, self.by_lms = args, roster, by_lms
+        self.limits = Limits(args.cell_timeout, args.notebook_timeout, args.memory_mb, args.output_mb,
+                             args.pids, args.cpus, args.tmp_mb)
+        self.bwrap = None if args.no_sandbox else sandbox.bwrap_path()
+        self.serial = 0
+        self.lock = threading.Lock()
+
+    def zero_rows(self, rel, ex, sid, status):
+        try:
+            spec = verified_spec(ex) if ex else None
+        except Refused:
+            spec = None
+        if spec is None:
+            return [dict(notebook=str(rel), exercise=ex or "?", student_id=sid or "", variant="", test="(notebook)",
+                         points=0.0, max_points=0.0, status=status)]
+        return [dict(notebook=str(rel), exercise=ex, student_id=sid or "", variant="", test=t["test"], points=0.0,
+                     max_points=t["points"], status=status) for t in spec["tests"]]
+
+    def grade(self, path: Path, rel: Path) -> dict:
+        """Everything about one notebook; never raises (a broken submission must not stop the others)."""
+        where = place(rel, self.by_lms)
+        sid = where.get("student_id") if self.roster is not None else None
+        ex = where.get("exercise")
+        flags, code = [], ""
+        try:
+            return self._grade(path, rel, where, flags)
+        except Refused as r:
+            reason = str(r)
+        except SystemExit:
+            raise
+        except Exception as exc:  # noqa: BLE001
+            reason = f"could not be graded ({type(exc).__name__}: {str(exc)[:200]})"
+        sid = flags_sid = where.get("graded_id", sid)
+        ex = where.get("graded_exercise", ex)
+        code = where.get("code", code)
+        rows = self.zero_rows(rel, ex, flags_sid, f"refused: {reason}")
+        text = f"{rel}: refused: {reason}\n" + "".join(f"[0/{r['max_points']:g}] {r['test']}\n" for r in rows)
+        return dict(rel=str(rel), rows=rows, feedback=text, student_id=sid or "", exercise=ex or "?",
+                    flags=flags + [f"refused: {reason}"], code=code)
+
+    def _grade(self, path, rel, where, flags):
+        nb, data = read_notebook(path)
+        cells = code_of(nb)
+        code = "\n".join(cells)
+        where["code"] = code
+        static = EXERCISE.search(code)
+        ex = where.get("exercise")
+        if ex and static and static[1] != ex:
+            raise Refused(f"the notebook checks exercise {static[1]} but its {where['layout']} name says {ex}")
+        ex = ex or (static[1] if static else None)
+        if ex is None:
+            raise Refused("no exercise found (no ex16-N in the file name or folder, and no Checker cell)")
+        where["graded_exercise"] = ex
+        spec = verified_spec(ex)
+        if self.roster is not None:
+            sid = where.get("student_id")
+            if sid is None:
+                raise Refused(f"the {where['layout']} name says no student id" +
+                              (f" (LMS user {where['lms_id']} is not in the roster's lms_id column)"
+                               if where.get("lms_id") else " (see the README for the layouts)"))
+            why = id_problem(sid)
+            if why is None and sid not in self.roster:
+                why = f"student id {sid!r} is not in the roster"
+            if why:
+                raise Refused(why)
+            where["graded_id"] = sid
+        bad = sorted(set(forbidden_calls(code, spec.get("forbidden_calls", ()))) - release_calls(ex))
+        if bad:
+            flags.append("forbidden calls: " + ", ".join(bad))
+        sys.path.insert(0, str(ROOT / "tools"))
+        from homework import code_fingerprint
+
+        if code_fingerprint(nb) == spec["release_fingerprint"]:
+            log = dict(cells=[], events=["submitted unmodified: every test scores zero"], answers={}, meta={})
+        else:
+            log = self.execute(cells, spec["answers"])
+        declared = log.get("meta", {}).get("student_id")
+        if self.roster is not None:
+            sid = where["graded_id"]
+            if declared is not None and declared.strip() != sid:
+                flags.append(f"declared STUDENT_ID {declared!r} differs from {sid!r} of the {where['layout']} name")
+        else:
+            sid = declared if declared is not None else ""
+            where["graded_id"] = sid
+            why = id_problem(sid)
+            if why:
+                raise Refused(why)
+            flags.append("id self-declared (no roster)")
+        kex = log.get("meta", {}).get("exercise")
+        if kex is not None and kex != ex:
+            raise Refused(f"the notebook's checker was made for {kex}, not {ex}")
+        vidx = variant_of(ex, sid)
+        rows = run_tests(spec, sid, log.get("answers", {}))
+        head = [f"{rel}: exercise {ex}, student id {sid!r}, variant {vidx}"]
+        head += [f"note: {e}" for e in log.get("events", [])]
+        for c in log.get("cells", []):
+            if c["status"] not in ("ok", "stopped"):
+                head.append(f"code cell {c['cell'] + 1}: {c['status']}")
+        lines = head + [f"[{r['points']:g}/{r['max_points']:g}] {r['test']}: {r['message']}" for r in rows]
+        total = sum(r["points"] for r in rows)
+        lines.append(f"total {total:g}/{sum(r['max_points'] for r in rows):g}")
+        status = "; ".join(log.get("events", [])) or "graded"
+        out = [dict(notebook=str(rel), exercise=ex, student_id=sid, variant=vidx, test=r["test"], points=r["points"],
+                    max_points=r["max_points"], status=status) for r in rows]
+        return dict(rel=str(rel), rows=out, feedback="\n".join(lines) + "\n", student_id=sid, exercise=ex,
+                    flags=flags, code=code)
+
+    def execute(self, cells, names):
+        cg = None
+        with self.lock:
+            self.serial += 1
+            name = f"smallpert-grade-{os.getpid()}-{self.serial}"
+        if self.bwrap is not None and not self.args.no_cgroup:
+            cg = sandbox.Cgroup.create(name, self.limits)
+        try:
+            with tempfile.TemporaryDirectory(prefix="grade-") as tmp:
+                return sandbox.execute(cells, names, self.limits, self.bwrap, cg, Path(tmp))
+        finally:
+            if cg is not None:
+                cg.remove()
+
+
+# --- the class: journal, gradebook, flags -----------------------------------------------------------
+
+def discover(root: Path) -> list[tuple[Path, Path]]:
+    """Every ``*.ipynb`` under root (links are listed, not followed: they are refused)."""
+    out = []
+    for dirpath, dirnames, filenames in os.walk(root):
+        dirnames[:] = sorted(d for d in dirnames if not d.startswith("."))
+        for f in sorted(filenames):
+            if f.endswith(".ipynb") and not f.startswith("."):
+                p = Path(dirpath) / f
+                out.append((p, p.relative_to(root)))
+    return out
+
+
+def key_of(path: Path, rel: Path, settings: str) -> str | None:
+    h = hashlib.sha256(settings.encode() + b"\0" + str(rel).encode() + b"\0")
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+    except OSError:
+        return None
+    with os.fdopen(fd, "rb") as fh:
+        if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):
+            return None
+        h.update(fh.read(MAX_NOTEBOOK + 1))
+    return h.hexdigest()
+
+
+def similarity_flags(results: list[dict], threshold: float) -> dict[str, list[str]]:
+    """copydetect (winnowed fingerprints, as MOSS) between the submissions of one exercise,
+    and against its official solution."""
+    import numpy as np
+
+    try:
+        from copydetect import CodeFingerprint, compare_files
+    except ImportError:
+        return {"": [f"similarity not checked: copydetect is not installed"]}
+    out: dict[str, list[str]] = {}
+    by_ex: dict[str, list[dict]] = {}
+    for r in results:
+        if r.get("code") and r["exercise"] != "?":
+            by_ex.setdefault(r["exercise"], []).append(r)
+    with tempfile.TemporaryDirectory(prefix="grade-sim-") as tmp:
+        def fp(name, code, boilerplate=None):
+            p = Path(tmp) / f"{hashlib.sha256(name.encode()).hexdigest()[:16]}.py"
+            p.write_text(code)
+            return CodeFingerprint(str(p), 25, 1, boilerplate=boilerplate, language="python")
+
+        for ex, rs in by_ex.items():
+            import nbformat
+
+            release = ROOT / "book" / "homework" / "student" / f"{ex}.ipynb"
+            # the release's own code is shared by everyone: its fingerprints are boilerplate
+            base = fp("release-" + ex, "\n".join(code_of(nbformat.read(release, as_version=4)))) \
+                if release.is_file() else None
+            base = None if base is None else np.array(sorted(base.hashes), dtype=np.int64)
+            prints = []
+            for r in rs:
+                try:
+                    prints.append((r, fp(r["rel"], r["code"], base)))
+                except Exception:  # noqa: BLE001 - an unparsable file has no fingerprint
+                    continue
+            sol = SOLUTIONS / f"{ex}.ipynb"
+            if sol.is_file():
+                prints.append((dict(rel=f"the official solution of {ex}", student_id="(solution)", official=True),
+                               fp("solution-" + ex, "\n".join(code_of(nbformat.read(sol, as_version=4))), base)))
+            for i, (a, fa) in enumerate(prints):
+                for b, fb in prints[i + 1:]:
+                    if a.get("official") or a.get("student_id") == b.get("student_id"):
+                        continue
+                    try:
+                        _, sims, _ = compare_files(fa, fb)
+                    except Exception:  # noqa: BLE001
+                        continue
+                    s = max(sims)
+                    if s >= threshold:
+                        out.setdefault(a["rel"], []).append(f"similar to {b['rel']} ({s:.0%})")
+                        if not b.get("official"):
+                            out.setdefault(b["rel"], []).append(f"similar to {a['rel']} ({s:.0%})")
+    return out
+
+
+def write_outputs(args, results: list[dict], roster, final=False) -> None:
+    rows = [r for res in results for r in res["rows"]]
+    write_csv(args.grades, FIELDS, rows)
+    # duplicates: one student, one exercise, two files
+    seen: dict[tuple, list[str]] = {}
+    for res in results:
+        if res["student_id"] and res["exercise"] != "?":
+            seen.setdefault((res["student_id"], res["exercise"]), []).append(res["rel"])
+    exercises = sorted({res["exercise"] for res in results if res["exercise"] != "?"},
+                       key=lambda e: int(e.split("-")[1]))
+    students: dict[str, dict] = {}
+    for sid, r in (roster or {}).items():
+        students[sid] = dict(Student=r.get("name") or sid, ID=r.get("lms_id", ""), **{"SIS User ID": sid},
+                             Section=r.get("section", ""), flags=[])
+    for res in results:
+        sid = res["student_id"] or f"(unknown: {res['rel']})"
+        s = students.setdefault(sid, dict(Student=sid, ID="", **{"SIS User ID": sid}, Section="", flags=[]))
+        ex = res["exercise"]
+        pts = sum(r["points"] for r in res["rows"])
+        if ex != "?":
+            s[ex] = s.get(ex, 0.0) + pts if (sid, ex) not in seen or len(seen[(sid, ex)]) == 1 else max(s.get(ex, 0.0), pts)
+        s["flags"] += [f"{ex} {f}" for f in res["flags"] if f != "id self-declared (no roster)"]
+        if len(seen.get((sid, ex), [])) > 1:
+            s["flags"].append(f"{ex} duplicate id: {', '.join(seen[(sid, ex)])}")
+    out = []
+    for sid in sorted(students):
+        s = students[sid]
+        row = {k: s[k] for k in ("Student", "ID", "SIS User ID", "Section")}
+        for ex in exercises:
+            row[ex] = f"{s[ex]:g}" if ex in s else ""
+        row["Total"] = f"{sum(s[ex] for ex in exercises if ex in s):g}"
+        row["Flags"] = "; ".join(dict.fromkeys(s["flags"]))
+        out.append(row)
+    write_csv(args.students, ["Student", "ID", "SIS User ID", "Section", *exercises, "Total", "Flags"], out)
 
 
 def main(argv=None) -> int:
-    if argv is None:
-        argv = sys.argv[1:]
-    if argv and argv[0] == "_execute":
-        _, nb, out, names, cell, cap = argv
-        return execute_in_sandbox(nb, out, json.loads(names), float(cell), int(cap))
     ap = argparse.ArgumentParser(description="Grade homework notebooks in sandboxes.")
     ap.add_argument("submissions", type=Path)
     ap.add_argument("grades", type=Path)
+    ap.add_argument("--roster", type=Path, help="CSV with student_id (and name, lms_id, section): identities "
+                    "come from it and the submissions' layout")
     ap.add_argument("--feedback", type=Path, help="folder for one feedback file per notebook "
                     "(default: GRADES without .csv, plus -feedback)")
     ap.add_argument("--unsafe", action="store_true", help="grade even where no sandbox can be made (trusted "
-                    "notebooks only); the sandbox is still used where it works")
+                    "notebooks only)")
     ap.add_argument("--no-sandbox", action="store_true", help="never use the sandbox (trusted notebooks only; "
                     "the tests use it to show what the sandbox prevents)")
+    ap.add_argument("--no-cgroup", action="store_true", help="sandbox without a cgroup (no memory, process or "
+                    "CPU limit for the whole sandbox) where none can be made")
+    ap.add_argument("--restart", action="store_true", help="ignore the journal of an earlier run")
+    ap.add_argument("--similarity", type=float, default=SIMILARITY, help="copydetect similarity (0-1) flagged")
     ap.add_argument("--cell-timeout", type=float, default=60.0)
     ap.add_argument("--notebook-timeout", type=float, default=180.0)
     ap.add_argument("--memory-mb", type=int, default=3072)
     ap.add_argument("--output-mb", type=float, default=2.0)
+    ap.add_argument("--pids", type=int, default=256)
+    ap.add_argument("--cpus", type=float, default=1.0, help="CPU quota of each sandbox, in CPUs")
+    ap.add_argument("--tmp-mb", type=int, default=256, help="size of /tmp, /dev/shm and the scratch folder")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args(argv)
+    try:
+        return run(args)
+    except SystemExit as exc:
+        if isinstance(exc.code, str):
+            print(exc.code, file=sys.stderr)
+            return 2
+        raise
+
+
+def run(args) -> int:
     if not args.submissions.is_dir():
-        print(f"grade: SUBMISSIONS {args.submissions} is not a folder", file=sys.stderr)
-        return 2
-    bwrap = None if args.no_sandbox else sandbox_available()
-    if bwrap is None and not (args.unsafe or args.no_sandbox):
-        print("grade: refusing to grade: bubblewrap (bwrap) is missing or cannot create a sandbox here, and the "
-              "submissions' code would run with your rights and could change its own grade. Install it "
-              "(apt-get install bubblewrap) or, for trusted notebooks only, run with UNSAFE=1 (--unsafe).",
-              file=sys.stderr)
-        return 2
-    if bwrap is None:
+        raise SystemExit(f"grade: SUBMISSIONS {args.submissions} is not a folder")
+    roster, by_lms = load_roster(args.roster) if args.roster else (None, {})
+    grader = Grader(args, roster, by_lms)
+    if grader.bwrap is None and not (args.unsafe or args.no_sandbox):
+        raise SystemExit("grade: refusing to grade: bubblewrap (bwrap) is missing or cannot create a sandbox "
+                         "here, and the submissions' code would run with your rights and could change its own "
+                         "grade. Install it (apt-get install bubblewrap) or, for trusted notebooks only, run "
+                         "with UNSAFE=1 (--unsafe).")
+    if grader.bwrap is None:
         print("grade: WARNING: no sandbox: submissions run unconfined", file=sys.stderr)
-    feedback = args.feedback or args.grades.with_name(args.grades.stem + "-feedback")
-    notebooks = sorted(p for p in args.submissions.glob("*.ipynb"))
-    hide = SECRET + git_dirs() + [args.submissions.resolve(), args.grades.resolve(), feedback.resolve()]
-    limits = Limits(args.cell_timeout, args.notebook_timeout, args.memory_mb, args.output_mb)
-    t0 = time.perf_counter()
-    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        executed = list(pool.map(lambda p: safely(execute_one, p, limits, bwrap, hide), notebooks))
-    results = [grade_one(p, e) for p, e in zip(notebooks, executed, strict=True)]
-    feedback.mkdir(parents=True, exist_ok=True)
+    elif not args.no_cgroup:
+        try:
+            sandbox.Cgroup.create(f"smallpert-grade-probe-{os.getpid()}", grader.limits).remove()
+        except sandbox.SandboxError as exc:
+            raise SystemExit(f"grade: refusing to grade: {exc}: without it a notebook's processes share no "
+                             "memory, process or CPU limit. Run as root (or with a delegated cgroup), or pass "
+                             "--no-cgroup (NO_CGROUP=1) to accept that.") from None
     args.grades.parent.mkdir(parents=True, exist_ok=True)
-    fields = ["notebook", "exercise", "student_id", "variant", "test", "points", "max_points", "status"]
-    with open(args.grades, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=fields, lineterminator="\n")
-        w.writeheader()
-        for nb, (rows, text) in zip(notebooks, results, strict=True):
-            w.writerows(rows)
-            (feedback / f"{nb.stem}.txt").write_text(text)
-    total = sum(r["points"] for rows, _ in results for r in rows)
-    full = sum(r["max_points"] for rows, _ in results for r in rows)
-    print(f"grade: {len(notebooks)} notebook(s), {total:g}/{full:g} points, {time.perf_counter() - t0:.1f} s; "
-          f"{args.grades}, feedback in {feedback}/")
+    args.students = args.grades.with_name(args.grades.stem + "-students.csv")
+    feedback = args.feedback or args.grades.with_name(args.grades.stem + "-feedback")
+    feedback.mkdir(parents=True, exist_ok=True)
+    journal = args.grades.with_name(args.grades.name + ".journal.jsonl")
+    notebooks = discover(args.submissions)
+    for ex in sorted({e for e in (EXERCISE_NAME.search(str(rel)) for _, rel in notebooks) if e}, key=str):
+        try:
+            verified_spec(ex[0])
+        except Refused:
+            pass
+    tool = hashlib.sha256(Path(__file__).read_bytes() + Path(sandbox.__file__).read_bytes()).hexdigest()
+    specs = "".join(p.name + hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(AUTOGRADER.glob("*.json")))
+    settings = json.dumps([tool, specs, vars(grader.limits), args.roster and str(args.roster.resolve()),
+                           args.no_sandbox], default=str)
+    done = {}
+    if journal.exists() and not args.restart:
+        for line in journal.read_text().splitlines():
+            try:
+                e = json.loads(line)
+                done[e["key"]] = e["result"]
+            except (ValueError, KeyError, TypeError):
+                continue
+    results: dict[str, dict] = {}
+    lock = threading.Lock()
+    t0 = time.perf_counter()
+    resumed = 0
+
+    def one(item):
+        nonlocal resumed
+        path, rel = item
+        key = key_of(path, rel, settings)
+        if key is not None and key in done:
+            res = done[key]
+            with lock:
+                resumed += 1
+        else:
+            res = grader.grade(path, rel)
+        with lock:
+            results[str(rel)] = res
+            (feedback / (str(rel).replace(os.sep, "__")[:-len(".ipynb")] + ".txt")).write_text(res["feedback"])
+            if key is not None and key not in done:
+                with open(journal, "a") as fh:
+                    fh.write(json.dumps(dict(key=key, result=res), default=float) + "\n")
+                    fh.flush()
+                    os.fsync(fh.fileno())
+            write_outputs(args, [results[str(r)] for _, r in notebooks if str(r) in results], roster)
+
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        list(pool.map(one, notebooks))
+    ordered = [results[str(r)] for _, r in notebooks]
+    sims = similarity_flags(ordered, args.similarity)
+    for res in ordered:
+        res["flags"] = [f for f in res["flags"] if not f.startswith("similar to")] + sims.get(res["rel"], [])
+    for note in sims.get("", []):
+        print(f"grade: {note}", file=sys.stderr)
+    write_outputs(args, ordered, roster, final=True)
+    total = sum(r["points"] for res in ordered for r in res["rows"])
+    full = sum(r["max_points"] for res in ordered for r in res["rows"])
+    flagged = sum(1 for res in ordered if res["flags"] and res["flags"] != ["id self-declared (no roster)"])
+    print(f"grade: {len(ordered)} notebook(s) ({resumed} from the journal), {total:g}/{full:g} points, "
+          f"{flagged} flagged (similarity threshold {args.similarity:.0%}), {time.perf_counter() - t0:.1f} s; "
+          f"{args.grades}, {args.students}, feedback in {feedback}/")
     return 0
 
 

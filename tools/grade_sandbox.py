@@ -1,0 +1,546 @@
+"""The grader's sandbox: a Jupyter kernel in bubblewrap, in its own cgroup, driven from outside.
+
+The student's code runs in an IPython kernel started inside bubblewrap; the client that sends
+it the cells (nbclient) runs here, in the grader, so the execution log (which cell ran, failed,
+timed out, killed the kernel) is written by the grader and nothing in the sandbox can forge it.
+The kernel and the client talk over Unix sockets (ZeroMQ ``ipc``) in one folder that both
+see; the kernel's answers come back as the output of an export cell the grader sends after
+every student cell, and are parsed here as untrusted JSON (sizes, dtypes and shapes checked;
+no pickle, no ``.npz``).
+
+The sandbox, as root as well as not:
+
+- ``--unshare-all`` (no network, own pid/ipc/uts/cgroup namespaces), ``--unshare-user`` with
+  uid/gid 65534, ``--cap-drop ALL`` and ``--disable-userns``: the kernel holds no capability, so
+  it cannot unmount or remount anything. (bubblewrap run by root maps uid 65534 to root's uid
+  outside; the only writable host folder, the socket folder, is therefore owned by 65534 and
+  made read-only once the kernel has bound its sockets.)
+- ``--clearenv`` and an allow-list environment (``SANDBOX_ENV``): nothing of the grader's
+  environment reaches the kernel.
+- Only what the kernel needs is mounted, read-only: ``/usr``, the Python installation, the
+  virtual environment, ``lib/``, ``data/`` and ``matplotlibrc``; no other folder of this
+  machine, so no other clone of the pack either. ``/tmp``, ``/dev/shm`` and the scratch folder
+  (the kernel's ``HOME`` and working folder) are tmpfs of a bounded size.
+- One cgroup per sandbox (``Cgroup``): memory (tmpfs pages count), a process limit and a CPU
+  quota; cgroup v2 where the machine has its controllers, else v1 (these machines mount v1's
+  ``memory``, ``pids`` and ``cpu`` and run no systemd). Without a cgroup the grader refuses
+  unless told otherwise (``--no-cgroup``).
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+UID = GID = 65534
+EXPORT_MIME = "application/x-smallpert-answers+json"
+MAX_MESSAGE = 16 << 20  # bytes: a larger ZeroMQ message from the kernel disconnects it
+MAX_ELEMENTS = 100_000  # per exported answer
+MAX_STRING = 10_000  # characters per exported string
+SANDBOX_ENV = {"PATH": "/usr/bin:/bin", "HOME": "/home/student", "TMPDIR": "/tmp", "LANG": "C.UTF-8",
+               "MPLBACKEND": "agg", "MPLCONFIGDIR": "/tmp/mpl", "PYTHONHASHSEED": "0", "OMP_NUM_THREADS": "1",
+               "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "PYDEVD_DISABLE_FILE_VALIDATION": "1",
+               "JUPYTER_PLATFORM_DIRS": "1", "IPYTHONDIR": "/tmp/ipython"}
+
+
+class SandboxError(RuntimeError):
+    """The sandbox cannot be made here (missing tool, no cgroup privilege)."""
+
+
+class Limits:
+    def __init__(self, cell=60.0, notebook=180.0, memory_mb=3072, output_mb=2.0, pids=256, cpus=1.0,
+                 tmp_mb=256):
+        self.cell, self.notebook, self.memory_mb, self.output_mb = cell, notebook, memory_mb, output_mb
+        self.pids, self.cpus, self.tmp_mb = pids, cpus, tmp_mb
+
+
+# --- cgroups -------------------------------------------------------------------------------------
+
+def _own_cgroups() -> dict[str, str]:
+    """{controller: path of this process's cgroup}; '' is the v2 (unified) one."""
+    out = {}
+    for line in Path("/proc/self/cgroup").read_text().splitlines():
+        _, ctrls, path = line.split(":", 2)
+        for c in ctrls.split(",") if ctrls else [""]:
+            out[c] = path
+    return out
+
+
+def _mounts() -> list[tuple[str, str, set[str]]]:
+    out = []
+    for line in Path("/proc/self/mounts").read_text().splitlines():
+        dev, mnt, fstype, opts = line.split()[:4]
+        if fstype in ("cgroup", "cgroup2"):
+            out.append((fstype, mnt, set(opts.split(","))))
+    return out
+
+
+class Cgroup:
+    """A cgroup per sandbox: memory, pids and CPU limits; v2 where usable, else v1."""
+
+    def __init__(self, dirs: list[Path], version: int):
+        self.dirs, self.version = dirs, version
+
+    @property
+    def procs(self) -> list[Path]:
+        return [d / "cgroup.procs" for d in self.dirs]
+
+    @classmethod
+    def create(cls, name: str, limits: Limits) -> Cgroup:
+        own, mounts = _own_cgroups(), _mounts()
+        errors = []
+        for fstype, mnt, _ in mounts:  # v2 first, where its controllers are available
+            if fstype != "cgroup2":
+                continue
+            base = Path(mnt) / own.get("", "/").lstrip("/")
+            try:
+                avail = set((base / "cgroup.controllers").read_text().split())
+                if not {"memory", "pids", "cpu"} <= avail:
+                    errors.append(f"{mnt}: cgroup v2 without the memory, pids and cpu controllers")
+                    continue
+                sub = (base / "cgroup.subtree_control").read_text().split()
+                missing = [c for c in ("memory", "pids", "cpu") if c not in sub]
+                if missing:
+                    (base / "cgroup.subtree_control").write_text(" ".join("+" + c for c in missing))
+                d = base / name
+                d.mkdir()
+                (d / "memory.max").write_text(str(limits.memory_mb << 20))
+                if (d / "memory.swap.max").exists():
+                    (d / "memory.swap.max").write_text("0")
+                (d / "pids.max").write_text(str(limits.pids))
+                (d / "cpu.max").write_text(f"{int(limits.cpus * 100_000)} 100000")
+                return cls([d], 2)
+            except OSError as exc:
+                errors.append(f"{base}: {exc.strerror or exc}")
+        made = []
+        try:
+            for ctrl in ("memory", "pids", "cpu"):
+                mnt = next((m for t, m, o in mounts if t == "cgroup" and ctrl in o), None)
+                if mnt is None:
+                    raise SandboxError(f"no cgroup v1 '{ctrl}' controller is mounted")
+                base = Path(mnt) / own.get(ctrl, "/").lstrip("/")
+                if not base.is_dir():  # a container that shows the host's path: use the mount's root
+                    base = Path(mnt)
+                d = base / name
+                d.mkdir()
+                made.append(d)
+                if ctrl == "memory":
+                    (d / "memory.limit_in_bytes").write_text(str(limits.memory_mb << 20))
+                    if (d / "memory.memsw.limit_in_bytes").exists():
+                        (d / "memory.memsw.limit_in_bytes").write_text(str(limits.memory_mb << 20))
+                elif ctrl == "pids":
+                    (d / "pids.max").write_text(str(limits.pids))
+                else:
+                    (d / "cpu.cfs_period_us").write_text("100000")
+                    (d / "cpu.cfs_quota_us").write_text(str(int(limits.cpus * 100_000)))
+            return cls(made, 1)
+        except (OSError, SandboxError) as exc:
+            for d in made:
+                try:
+                    d.rmdir()
+                except OSError:
+                    pass
+            why = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+            raise SandboxError("cannot create a cgroup for the sandbox (" + "; ".join(errors + [why]) + ")") from None
+
+    def pids(self) -> set[int]:
+        out = set()
+        for f in self.procs:
+            try:
+                out |= {int(x) for x in f.read_text().split()}
+            except OSError:
+                pass
+        return out
+
+    def kill(self) -> None:
+        """SIGKILL every process in the cgroup until it is empty (a fork bomb refills it)."""
+        if self.version == 2 and (self.dirs[0] / "cgroup.kill").exists():
+            try:
+                (self.dirs[0] / "cgroup.kill").write_text("1")
+            except OSError:
+                pass
+        for _ in range(200):
+            pids = self.pids()
+            if not pids:
+                return
+            for p in pids:
+                try:
+                    os.kill(p, signal.SIGKILL)
+                except OSError:
+                    pass
+            time.sleep(0.01)
+
+    def peak_memory(self) -> int | None:
+        for name in ("memory.max_usage_in_bytes", "memory.peak"):
+            f = self.dirs[0] / name
+            if f.exists():
+                try:
+                    return int(f.read_text())
+                except (OSError, ValueError):
+                    return None
+        return None
+
+    def remove(self) -> None:
+        self.kill()
+        for d in self.dirs:
+            for _ in range(100):
+                try:
+                    d.rmdir()
+                    break
+                except FileNotFoundError:
+                    break
+                except OSError:
+                    time.sleep(0.02)
+
+
+# --- the bubblewrap command ------------------------------------------------------------------------
+
+def bwrap_path() -> str | None:
+    bwrap = shutil.which("bwrap")
+    if not bwrap:
+        return None
+    probe = subprocess.run([bwrap, "--unshare-all", "--unshare-user", "--uid", str(UID), "--gid", str(GID),
+                            "--disable-userns", "--cap-drop", "ALL", "--ro-bind", "/usr", "/usr",
+                            *_usr_links(), "--dev", "/dev", "true"], capture_output=True)
+    return bwrap if probe.returncode == 0 else None
+
+
+def _usr_links() -> list[str]:
+    """/bin, /lib, ... as on the host: symbolic links into /usr (merged /usr) or read-only binds."""
+    out = []
+    for name in ("bin", "sbin", "lib", "lib32", "lib64", "libx32"):
+        p = Path("/") / name
+        if p.is_symlink():
+            out += ["--symlink", os.readlink(p), str(p)]
+        elif p.is_dir():
+            out += ["--ro-bind", str(p), str(p)]
+    return out
+
+
+def warm_matplotlib() -> Path:
+    """A matplotlib config folder with its font cache built (copied into the sandbox's /tmp):
+    building it afresh in every sandbox would cost seconds per notebook."""
+    d = ROOT / ".cache" / "grade-matplotlib"
+    if not any(d.glob("fontlist-*.json")):
+        d.mkdir(parents=True, exist_ok=True)
+        subprocess.run([sys.executable, "-c", "import matplotlib.font_manager"], check=False,
+                       env=dict(os.environ, MPLCONFIGDIR=str(d)), capture_output=True)
+    return d
+
+
+def hidden_in_lib() -> list[Path]:
+    """Library files that compute reference answers: masked in the sandbox (the student's
+    checker must not need them)."""
+    names = ["homework_reference.py", "homework_refs.py", "reference.py", "_reference.py"]
+    return [p for n in names for p in (ROOT / "lib" / "smallpert" / n, ROOT / "lib" / "smallpert" / "homework" / n)
+            if p.is_file()]
+
+
+def mounts() -> list[str]:
+    """Read-only binds of what the kernel needs, at their own paths."""
+    keep = {Path(sys.base_prefix).resolve(), Path(sys.prefix).resolve(), (ROOT / "lib").resolve(),
+            (ROOT / "data").resolve()}
+    args = []
+    for p in sorted(keep):
+        if not str(p).startswith("/usr/"):
+            args += ["--ro-bind", str(p), str(p)]
+    rc = ROOT / "matplotlibrc"
+    if rc.is_file():
+        args += ["--ro-bind", str(rc.resolve()), str(rc.resolve())]
+    for p in hidden_in_lib():
+        args += ["--ro-bind", "/dev/null", str(p)]
+    return args
+
+
+def sandbox_command(bwrap: str, rundir: Path, limits: Limits, inner: list[str]) -> list[str]:
+    tmp = str(limits.tmp_mb << 20)
+    cmd = [bwrap, "--unshare-all", "--unshare-user", "--uid", str(UID), "--gid", str(GID), "--disable-userns",
+           "--cap-drop", "ALL", "--die-with-parent", "--new-session", "--clearenv",
+           "--ro-bind", "/usr", "/usr", *_usr_links(), "--proc", "/proc", "--dev", "/dev",
+           "--perms", "1777", "--size", tmp, "--tmpfs", "/tmp",
+           "--perms", "1777", "--size", tmp, "--tmpfs", "/dev/shm",
+           "--perms", "0755", "--tmpfs", "/home",
+           "--perms", "0700", "--size", tmp, "--tmpfs", "/home/student", *mounts(),
+           "--ro-bind", str(warm_matplotlib()), "/tmp/.mpl-warm",
+           "--bind", str(rundir), str(rundir), "--chdir", "/home/student"]
+    for k, v in SANDBOX_ENV.items():
+        cmd += ["--setenv", k, v]
+    # prlimit: one process's address space, so that a single huge allocation is a MemoryError the
+    # student can read (the cgroup bounds the whole tree)
+    return cmd + ["prlimit", f"--as={limits.memory_mb << 20}", "--"] + inner
+
+
+def join_cgroup(cgroup: Cgroup | None, cmd: list[str]) -> list[str]:
+    """Prefix that moves the process into the cgroup before it execs the sandbox."""
+    if cgroup is None:
+        return cmd
+    script = 'while [ "$1" != -- ]; do echo $$ > "$1" || exit 97; shift; done; shift; exec "$@"'
+    return ["/bin/sh", "-c", script, "sh", *[str(p) for p in cgroup.procs], "--", *cmd]
+
+
+# --- the kernel manager and the export ------------------------------------------------------------
+
+def kernel_manager(rundir: Path, command_prefix):
+    """A KernelManager whose kernel is started by ``command_prefix(inner_argv)`` and talks over
+    Unix sockets in ``rundir``; interrupts are sent as messages (a signal would stop at the
+    sandbox's pid namespace)."""
+    import zmq
+    import zmq.asyncio
+    from jupyter_client import AsyncKernelManager
+    from jupyter_client.kernelspec import KernelSpec
+
+    class SandboxKernelManager(AsyncKernelManager):
+        def format_kernel_cmd(self, extra_arguments=None):
+            cf = Path(os.path.realpath(self.connection_file))
+            # the kernel only reads the connection file: it owns nothing it could grow
+            os.chown(cf, UID, GID)
+            os.chmod(cf, 0o444)
+            inner = [sys.executable, "-I", "-m", "ipykernel_launcher", "-f", str(cf),
+                     "--IPKernelApp.log_level=CRITICAL", "--HistoryManager.enabled=False"]
+            return command_prefix(inner)
+
+    ctx = zmq.asyncio.Context()
+    ctx.setsockopt(zmq.MAXMSGSIZE, MAX_MESSAGE)
+    ctx.setsockopt(zmq.RCVHWM, 64)
+    km = SandboxKernelManager(transport="ipc", ip=str(rundir / "k"), connection_file=str(rundir / "kernel.json"),
+                              context=ctx)
+    km._kernel_spec = KernelSpec(argv=["python"], display_name="sandbox", language="python",
+                                 interrupt_mode="message")
+    return km
+
+
+EXPORT = """
+def _():
+    import json, base64
+    import numpy
+    g, out = globals(), {}
+    for n in %r:
+        v = g.get(n, Ellipsis)
+        if v is Ellipsis or v is None:
+            continue
+        try:
+            a = numpy.asarray(v)
+        except Exception:
+            continue
+        if a.size > %d:
+            continue
+        if a.dtype.kind in "biufc":
+            out[n] = dict(dtype=a.dtype.str, shape=list(a.shape), data=base64.b64encode(a.tobytes()).decode())
+        elif a.dtype.kind == "U":
+            out[n] = dict(dtype="str", shape=list(a.shape), data=[str(x) for x in a.ravel()])
+    sid = g.get("STUDENT_ID")
+    chk = g.get("check")
+    meta = dict(student_id=sid if isinstance(sid, str) else None,
+                exercise=getattr(chk, "exercise", None) if chk is not None else None)
+    if not isinstance(meta["exercise"], str):
+        meta["exercise"] = None
+    display({%r: dict(answers=out, meta=meta)}, raw=True)
+_()
+del _
+"""
+
+
+def parse_export(payload, names: list[str]) -> tuple[dict, dict]:
+    """Untrusted JSON from the kernel -> ({name: numpy array}, {student_id, exercise});
+    anything malformed is dropped, never loaded."""
+    import numpy as np
+
+    answers, meta = {}, {}
+    if not isinstance(payload, dict):
+        return answers, meta
+    m = payload.get("meta")
+    if isinstance(m, dict):
+        for k in ("student_id", "exercise"):
+            v = m.get(k)
+            if isinstance(v, str) and len(v) <= 200:
+                meta[k] = v
+    a = payload.get("answers")
+    if not isinstance(a, dict):
+        return answers, meta
+    for n, item in a.items():
+        if n not in names or not isinstance(item, dict):
+            continue
+        shape, data, dtype = item.get("shape"), item.get("data"), item.get("dtype")
+        if not (isinstance(shape, list) and len(shape) <= 4 and all(isinstance(s, int) and 0 <= s <= MAX_ELEMENTS
+                                                                     for s in shape)):
+            continue
+        size = int(np.prod(shape)) if shape else 1
+        if size > MAX_ELEMENTS:
+            continue
+        try:
+            if dtype == "str":
+                if not (isinstance(data, list) and len(data) == size
+                        and all(isinstance(s, str) and len(s) <= MAX_STRING for s in data)):
+                    continue
+                answers[n] = np.array(data, dtype=str).reshape(shape)
+                continue
+            dt = np.dtype(dtype) if isinstance(dtype, str) and len(dtype) <= 8 else None
+            if dt is None or dt.kind not in "biufc" or dt.itemsize > 32 or not isinstance(data, str):
+                continue
+            raw = base64.b64decode(data, validate=True)
+            if len(raw) != size * dt.itemsize:
+                continue
+            answers[n] = np.frombuffer(raw, dtype=dt).reshape(shape).copy()
+        except (TypeError, ValueError):
+            continue
+    return answers, meta
+
+
+def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str | None, cgroup: Cgroup | None,
+            workdir: Path, keep_outputs: bool = False) -> dict:
+    """Run the student's code cells one by one in a sandboxed kernel; after each cell export the
+    answer variables. Returns the grader's own log: {cells, events, answers, meta}."""
+    import nbformat
+    from nbclient import NotebookClient
+    from nbclient.exceptions import CellControlSignal, CellTimeoutError, DeadKernelError
+
+    cap = int(limits.output_mb * 1e6)
+    rundir = workdir / "rt"
+    rundir.mkdir(mode=0o700)
+    os.chown(rundir, UID, GID)  # see the module's docstring: not owned by the kernel's outside uid
+    os.chmod(rundir, 0o777)
+
+    def prefix(inner):
+        if bwrap is None:
+            return inner
+        return join_cgroup(cgroup, sandbox_command(bwrap, rundir, limits, inner))
+
+    km = kernel_manager(rundir, prefix)
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(src) for src in code_cells]
+    export_src = EXPORT % (list(names), MAX_ELEMENTS, EXPORT_MIME)
+    # nbclient stores each executed cell back at its index: the export cell has its own, last
+    export_at = len(nb.cells)
+    nb.cells.append(nbformat.v4.new_code_cell(export_src))
+    total = {"n": 0, "flooded": False}
+
+    class Client(NotebookClient):
+        def output(self, outs, msg, display_id, cell_index):
+            if cell_index == export_at:  # the export cell: its output is parsed, not kept
+                return super().output(outs, msg, display_id, cell_index)
+            content = msg.get("content", {})
+            size = len(json.dumps(content.get("text", "") or content.get("data", ""), default=str))
+            total["n"] += size
+            if total["n"] > cap:
+                total["flooded"] = True
+                return None
+            return super().output(outs, msg, display_id, cell_index)
+
+    log = dict(cells=[], events=[], answers={}, meta={})
+    state = {"cell": None, "deadline_hit": False}
+    client = Client(nb, km=km, timeout=limits.cell, allow_errors=True, record_timing=False,
+                    interrupt_on_timeout=False, startup_timeout=60, kernel_name="sandbox")
+
+    def stop():
+        state["deadline_hit"] = True
+        if cgroup is not None:
+            cgroup.kill()
+        try:
+            km.provisioner.process.kill()
+        except Exception:  # noqa: BLE001 - already gone
+            pass
+
+    watchdog = threading.Timer(limits.notebook, stop)
+    t_start = time.monotonic()
+    devnull = open(os.devnull, "wb")
+    try:
+        watchdog.start()
+        with client.setup_kernel(stdout=devnull, stderr=devnull, stdin=subprocess.DEVNULL):
+            from jupyter_core.utils import run_sync
+
+            os.chmod(rundir, 0o555)  # sockets bound: the kernel can create nothing more here
+            busy = False
+            for i, cell in enumerate(nb.cells[:export_at]):
+                state["cell"] = i
+                t0 = time.monotonic()
+                try:
+                    client.execute_cell(cell, i)
+                    err = next((o for o in cell.get("outputs", []) if o.get("output_type") == "error"), None)
+                    status = "ok" if err is None else f"error: {err.get('ename')}: {str(err.get('evalue'))[:200]}"
+                    busy = False
+                except CellTimeoutError:
+                    status = f"time limit of {limits.cell:g} s reached in cell {i + 1}; the cell was interrupted"
+                    busy = True
+                    try:
+                        run_sync(km.interrupt_kernel)()
+                    except Exception:  # noqa: BLE001
+                        pass
+                except (DeadKernelError, CellControlSignal, RuntimeError) as exc:
+                    if state["deadline_hit"]:
+                        log["events"].append(f"notebook time limit of {limits.notebook:g} s reached in cell {i + 1}; "
+                                             "the notebook was stopped")
+                    else:
+                        log["events"].append(f"the kernel died (or exited) in code cell {i + 1}"
+                                             + ("" if isinstance(exc, DeadKernelError) else f" ({type(exc).__name__})"))
+                    log["cells"].append(dict(cell=i, status="stopped"))
+                    break
+                if total["flooded"] and not log.get("flooded"):
+                    log["events"].append(f"the output passed the cap of {cap} bytes in code cell {i + 1}; "
+                                         "everything printed from there on was discarded")
+                    log["flooded"] = True
+                log["cells"].append(dict(cell=i, status=status, seconds=round(time.monotonic() - t0, 2)))
+                if busy:
+                    continue
+                ex = nbformat.v4.new_code_cell(export_src)
+                try:
+                    saved = client.timeout
+                    client.timeout = min(limits.cell, 30)
+                    client.execute_cell(ex, export_at, store_history=False)
+                except CellTimeoutError:
+                    continue
+                except (DeadKernelError, CellControlSignal, RuntimeError):
+                    if state["deadline_hit"]:
+                        log["events"].append(f"notebook time limit of {limits.notebook:g} s reached in cell {i + 1}; "
+                                             "the notebook was stopped")
+                    else:
+                        log["events"].append(f"the kernel died (or exited) after code cell {i + 1}")
+                    break
+                finally:
+                    client.timeout = saved
+                for o in ex.get("outputs", []):
+                    payload = o.get("data", {}).get(EXPORT_MIME) if o.get("output_type") == "display_data" else None
+                    if payload is not None:
+                        log["answers"], log["meta"] = parse_export(payload, names)
+                        log["exported_after"] = i + 1
+                        break
+    except (DeadKernelError, RuntimeError, TimeoutError, OSError) as exc:
+        if state["deadline_hit"]:
+            log["events"].append(f"notebook time limit of {limits.notebook:g} s reached while starting the kernel")
+        else:
+            log["events"].append(f"the kernel could not be started ({type(exc).__name__}: {str(exc)[:200]})")
+    finally:
+        watchdog.cancel()
+        if cgroup is not None:
+            peak = cgroup.peak_memory()
+            if peak is not None:
+                log["peak_memory_mb"] = round(peak / 2**20)
+            cgroup.kill()
+        try:
+            km.provisioner.process.kill()
+        except Exception:  # noqa: BLE001
+            pass
+        try:
+            from jupyter_core.utils import run_sync as _rs
+
+            _rs(km.cleanup_resources)()
+        except Exception:  # noqa: BLE001
+            pass
+        try:
+            km.context.destroy(linger=0)
+        except Exception:  # noqa: BLE001
+            pass
+        devnull.close()
+    log["seconds"] = round(time.monotonic() - t_start, 2)
+    if keep_outputs:  # for the tests: what each cell printed
+        log["outputs"] = [[o.get("text") or o.get("evalue") or str(o.get("data", ""))[:500] for o in c.get("outputs", [])]
+                          for c in nb.cells[:export_at]]
+    return log
