@@ -276,7 +276,15 @@ def release_calls(ex: str) -> set:
 
 # --- the tests, in this process -------------------------------------------------------------------
 
+_STDOUT = threading.Lock()  # redirect_stdout is process-wide: one test run at a time
+
+
 def run_tests(spec: dict, student_id: str, answers: dict) -> list[dict]:
+    with _STDOUT:
+        return _run_tests(spec, student_id, answers)
+
+
+def _run_tests(spec: dict, student_id: str, answers: dict) -> list[dict]:
     import math
 
     import numpy as np
@@ -414,6 +422,9 @@ class Grader:
         vidx = variant_of(ex, sid)
         rows = run_tests(spec, sid, log.get("answers", {}))
         head = [f"{rel}: exercise {ex}, student id {sid!r}, variant {vidx}"]
+        if "seconds" in log:
+            head.append(f"ran in {log['seconds']:g} s" + (f", peak memory {log['peak_memory_mb']} MB"
+                                                           if "peak_memory_mb" in log else ""))
         head += [f"note: {e}" for e in log.get("events", [])]
         for c in log.get("cells", []):
             if c["status"] not in ("ok", "stopped"):

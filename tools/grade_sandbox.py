@@ -18,7 +18,8 @@ The sandbox, as root as well as not:
 - ``--clearenv`` and an allow-list environment (``SANDBOX_ENV``): nothing of the grader's
   environment reaches the kernel.
 - Only what the kernel needs is mounted, read-only: ``/usr``, the Python installation, the
-  virtual environment, ``lib/``, ``data/`` and ``matplotlibrc``; no other folder of this
+  virtual environment, ``lib/``, ``data/``, ``matplotlibrc`` and the self-checks' hash tables
+  (``book/homework/checks``, where they exist); no other folder of this
   machine, so no other clone of the pack either. ``/tmp``, ``/dev/shm`` and the scratch folder
   (the kernel's ``HOME`` and working folder) are tmpfs of a bounded size.
 - One cgroup per sandbox (``Cgroup``): memory (tmpfs pages count), a process limit and a CPU
@@ -253,6 +254,9 @@ def mounts() -> list[str]:
     for p in sorted(keep):
         if not str(p).startswith("/usr/"):
             args += ["--ro-bind", str(p), str(p)]
+    checks = ROOT / "book" / "homework" / "checks"  # the self-checks' hash tables (not secret)
+    if checks.is_dir():
+        args += ["--ro-bind", str(checks.resolve()), str(checks.resolve())]
     rc = ROOT / "matplotlibrc"
     if rc.is_file():
         args += ["--ro-bind", str(rc.resolve()), str(rc.resolve())]
@@ -270,7 +274,7 @@ def sandbox_command(bwrap: str, rundir: Path, limits: Limits, inner: list[str]) 
            "--perms", "1777", "--size", tmp, "--tmpfs", "/dev/shm",
            "--perms", "0755", "--tmpfs", "/home",
            "--perms", "0700", "--size", tmp, "--tmpfs", "/home/student", *mounts(),
-           "--ro-bind", str(warm_matplotlib()), "/tmp/.mpl-warm",
+           *[a for f in sorted(warm_matplotlib().glob("fontlist-*.json")) for a in ("--ro-bind", str(f), f"/tmp/mpl/{f.name}")],
            "--bind", str(rundir), str(rundir), "--chdir", "/home/student"]
     for k, v in SANDBOX_ENV.items():
         cmd += ["--setenv", k, v]
