@@ -313,8 +313,11 @@ def test_environment_mounts_and_other_clones_invisible(graded):
 
 
 def test_forged_files_and_killed_parent_change_nothing(graded):
+    """The kernel writes answers.npz (a zip bomb), log.json (a formula in its status), a FIFO and
+    a link to a solution wherever it can, then kills its parent and the sandbox's init (whose
+    signals from inside its namespace are ignored); the grader reads none of it."""
     text, _ = report(graded, "forge")
-    assert "kernel died" in text and "FORGED" not in text, text
+    assert "FORGED" not in text and "total 0/18" in text, text
     assert "HYPERLINK" not in "".join(r["status"] for r in graded["rows"])
 
 

@@ -127,9 +127,13 @@ def verified_spec(ex: str) -> dict:
         if ex in _VERIFIED:
             return _VERIFIED[ex]
         path = AUTOGRADER / f"{ex}.json"
+
+        def rel(p):
+            return p.relative_to(ROOT) if p.is_relative_to(ROOT) else p
+
         master = MASTERS / f"{ex}.md"
         if not path.is_file() or path.is_symlink():
-            raise Refused(f"unknown exercise {ex!r} (no autograder file {path.relative_to(ROOT)})")
+            raise Refused(f"unknown exercise {ex!r} (no autograder file {rel(path)})")
         spec = json.loads(path.read_text())
         if master.is_file():
             import homework as hw
@@ -148,7 +152,7 @@ def verified_spec(ex: str) -> dict:
             if ex in ANSWERS and list(spec.get("answers", [])) != list(ANSWERS[ex]):
                 problems.append("its answer names differ from smallpert.homework.ANSWERS")
             if problems:
-                raise SystemExit(f"grade: {path.relative_to(ROOT)} does not match {master.relative_to(ROOT)}: "
+                raise SystemExit(f"grade: {rel(path)} does not match {rel(master)}: "
                                  f"{'; '.join(problems)}. Rebuild it with `make homework` "
                                  f"(python tools/homework.py --all {ex}) before grading.")
         _VERIFIED[ex] = spec
