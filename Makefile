@@ -173,8 +173,20 @@ clean:
 homework: $(ENV_STAMP)
 	$(PY) tools/homework.py
 
-# make grade SUBMISSIONS=dir GRADES=file.csv [UNSAFE=1]: each notebook in its own sandbox.
+# make grade SUBMISSIONS=dir GRADES=file.csv [ROSTER=roster.csv] [JOBS=2] [CELL_S=60]
+# [NOTEBOOK_S=180] [MEMORY_MB=3072] [PIDS=256] [CPUS=1] [TMP_MB=256] [UNSAFE=1] [NO_CGROUP=1]:
+# each notebook in its own sandbox and cgroup (README, "For instructors").
 SUBMISSIONS ?= submissions
 GRADES      ?= grades.csv
 grade: homework
-	$(PY) tools/grade.py $(SUBMISSIONS) $(GRADES) $(if $(UNSAFE),--unsafe)
+	$(PY) tools/grade.py $(SUBMISSIONS) $(GRADES) $(if $(ROSTER),--roster $(ROSTER)) $(if $(JOBS),--jobs $(JOBS)) \
+	  $(if $(CELL_S),--cell-timeout $(CELL_S)) $(if $(NOTEBOOK_S),--notebook-timeout $(NOTEBOOK_S)) \
+	  $(if $(MEMORY_MB),--memory-mb $(MEMORY_MB)) $(if $(PIDS),--pids $(PIDS)) $(if $(CPUS),--cpus $(CPUS)) \
+	  $(if $(TMP_MB),--tmp-mb $(TMP_MB)) $(if $(UNSAFE),--unsafe) $(if $(NO_CGROUP),--no-cgroup)
+
+# The student distribution (README, "For students"): the book, the library and the release,
+# without solutions, masters, hidden tests, autograder files or reference computations;
+# book/_build/student-pack/ and book/_build/student-pack.tar.gz (outside git).
+.PHONY: student-pack
+student-pack: $(ENV_STAMP)
+	$(PY) tools/student_pack.py

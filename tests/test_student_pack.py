@@ -1,0 +1,148 @@
+"""The student distribution (make student-pack, issue 21 §3): the book, the library and the
+release, and no solution, master, hidden test, autograder file or reference value.
+
+Marked ``grading`` (``make test-grading``)."""
+
+import importlib
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+pytestmark = pytest.mark.grading
+
+# references that take well under a second each (ex16-1, -3 and -5 integrate or sweep, several s)
+FAST = ("ex16-2", "ex16-4", "ex16-6", "ex16-7", "ex16-8")
+IDS = ("s123", "u9876")
+
+
+@pytest.fixture(scope="module")
+def pack(tmp_path_factory):
+    import student_pack
+
+    out = tmp_path_factory.mktemp("pack") / "student-pack"
+    assert student_pack.main(["--out", str(out)]) == 0
+    files = {p.relative_to(out).as_posix(): p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    text = {k: v.decode("utf-8", "replace") for k, v in files.items()
+            if k.endswith((".py", ".ipynb", ".md", ".json", ".txt", ".csv", ".html", ".toml", ".js"))}
+    return dict(out=out, files=files, text=text)
+
+
+def test_holds_the_book_the_library_and_the_release(pack):
+    f = pack["files"]
+    assert "lib/smallpert/__init__.py" in f and "lib/pyproject.toml" in f and "environment.txt" in f
+    assert {f"homework/ex16-{k}.ipynb" for k in range(1, 9)} <= set(f)
+    assert any(k.startswith("book/notebooks/") for k in f) and any(k.startswith("data/aircraft/") for k in f)
+    assert (pack["out"].with_name("student-pack.tar.gz")).stat().st_size > 0
+
+
+def test_no_instructors_file(pack):
+    bad = [k for k in pack["files"] if re.search(r"solution|autograder|^tests/|^tools/|^chapters/homework", k)]
+    assert bad == []
+
+
+def solution_lines() -> set[str]:
+    """Lines of the masters' solution blocks that neither the release, the book's chapters nor
+    the library also have (those teach the method; what is left is the exercises' own solution)."""
+    release = "".join((ROOT / "book" / "homework" / "student" / f"{p.stem}.ipynb").read_text()
+                      for p in (ROOT / "chapters" / "homework").glob("ex16-*.md"))
+    release += "".join(p.read_text() for p in (ROOT / "chapters").glob("*.md"))
+    # and the library the book documents (a model it builds is no solution); its homework module is
+    release += "".join(p.read_text() for p in (ROOT / "lib" / "smallpert").rglob("*.py")
+                       if not p.name.startswith("homework"))
+    out = set()
+    for p in (ROOT / "chapters" / "homework").glob("ex16-*.md"):
+        for block in re.findall(r"### BEGIN SOLUTION\n(.*?)### END SOLUTION", p.read_text(), re.S):
+            for line in block.splitlines():
+                line = line.strip()
+                if len(line) >= 24 and not line.startswith("#") and line not in release:
+                    out.add(line)
+    return out
+
+
+def test_no_solution_code(pack):
+    import smallpert.homework as h
+
+    lines = solution_lines()
+    assert len(lines) > 20  # the masters have solutions to look for
+    # until issue 20's split, the library's homework module computes the references itself
+    skip = {"lib/smallpert/homework.py"} if hasattr(h, "reference") else set()
+    found = [(name, line) for line in lines for name, t in pack["text"].items() if line in t and name not in skip]
+    assert found == []
+
+
+def reference_module():
+    try:
+        return importlib.import_module("homework_reference")  # tools/ (issue 20's split)
+    except ImportError:
+        return importlib.import_module("smallpert.homework")
+
+
+def numbers(obj):
+    if isinstance(obj, dict):
+        for v in obj.values():
+            yield from numbers(v)
+    elif isinstance(obj, (list, tuple)):
+        for v in obj:
+            yield from numbers(v)
+    else:
+        try:
+            a = np.asarray(obj)
+        except Exception:  # noqa: BLE001 - not numbers
+            return
+        if a.dtype.kind in "fc":
+            for x in a.ravel()[:200]:
+                for part in (x.real, x.imag) if a.dtype.kind == "c" else (x,):
+                    if abs(part) > 1e-6 and part != round(part):
+                        yield float(part)
+
+
+@pytest.fixture(scope="module")
+def references():
+    ref = reference_module().reference
+    # computed values only: a data constant such as g = 9.81 is no answer
+    values = {v for ex in FAST for sid in IDS for v in numbers(ref(ex, sid)) if len(repr(abs(v))) > 8}
+    assert len(values) > 30
+    return values
+
+
+def hits(pack, values, book: bool):
+    texts = "\n".join(t for k, t in pack["text"].items() if k.startswith("book/") == book)
+    return sorted(v for v in values if repr(v) in texts or f"{v:.8g}" in texts)
+
+
+def test_no_reference_value_outside_the_book(pack, references):
+    """The references of real students' variants (full precision, or 8 significant digits)
+    are in no release, check table or library file: no solution output or cached answer
+    shipped."""
+    assert hits(pack, references, book=False) == []
+
+
+@pytest.mark.xfail(reason="issue 20: ex16-8's variants all use condition 2, whose modes the book's 16.9 "
+                   "notebook prints; the homework helper makes every graded answer depend on the variant",
+                   strict=False)
+def test_no_reference_value_in_the_book(pack, references):
+    assert hits(pack, references, book=True) == []
+
+
+def test_check_catches_a_planted_solution():
+    """The build's own check can fail: a solution notebook or a master slipped in is refused."""
+    import student_pack
+
+    assert student_pack.check({"homework/ex16-1.ipynb": b"ok"}) == []
+    assert student_pack.check({"book/homework/solutions/ex16-1.ipynb": b"{}"})
+    assert student_pack.check({"homework/x.ipynb": b"### BEGIN SOLUTION\nx = 1\n"})
+    assert student_pack.check({"lib/smallpert/homework_reference.py": b""})
+
+
+def test_no_module_computes_references(pack):
+    import smallpert.homework as h
+
+    if hasattr(h, "reference"):
+        pytest.skip("smallpert.homework still defines reference(): issue 20's split (homework helper) moves it "
+                    "to tools/homework_reference.py; until then the pack ships it")
+    assert not re.search(r"^def reference\(", pack["text"]["lib/smallpert/homework.py"], re.M)
