@@ -462,3 +462,26 @@ def test_refuses_without_cgroup(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(gs.Cgroup, "create", classmethod(lambda cls, *a, **k: no()))
     assert grade.main([str(ROOT / "book" / "homework" / "student"), str(tmp_path / "g.csv")]) == 2
     assert "--no-cgroup" in capsys.readouterr().err
+
+
+def test_gradebook_flags_duplicates_and_escapes(tmp_path):
+    """Two files of one student for one exercise are flagged; an id like =2+3 cannot become a
+    formula; a student without submissions keeps an empty cell, not a zero."""
+    import argparse
+
+    import grade
+
+    def res(rel, sid, ex, pts):
+        return dict(rel=rel, student_id=sid, exercise=ex, flags=[], code="",
+                    rows=[dict(notebook=rel, exercise=ex, student_id=sid, variant=1, test="t", points=pts,
+                               max_points=6.0, status="graded")])
+
+    args = argparse.Namespace(grades=tmp_path / "g.csv", students=tmp_path / "g-students.csv")
+    roster = {"s001": dict(name="=cmd|' /C calc'!A0", lms_id="11"), "s002": dict(name="B", lms_id="12")}
+    grade.write_outputs(args, [res("s001/ex16-6/a.ipynb", "s001", "ex16-6", 6.0),
+                               res("s001_ex16-6.ipynb", "s001", "ex16-6", 2.0),
+                               res("s002/ex16-1/a.ipynb", "s002", "ex16-1", 3.0)], roster)
+    rows = {r["SIS User ID"]: r for r in csv.DictReader(open(args.students))}
+    assert "duplicate id" in rows["s001"]["Flags"] and rows["s001"]["ex16-6"] == "6"
+    assert rows["s001"]["Student"].startswith("'=") and rows["s001"]["ex16-1"] == ""
+    assert rows["s002"]["Total"] == "3"

@@ -405,9 +405,12 @@ class Grader:
         from homework import code_fingerprint
 
         if code_fingerprint(nb) == spec["release_fingerprint"]:
-            log = dict(cells=[], events=["submitted unmodified: every test scores zero"], answers={}, meta={})
-        else:
-            log = self.execute(cells, spec["answers"])
+            status = "submitted unmodified: every test scores zero"
+            sid = where.get("graded_id", "")
+            rows = self.zero_rows(rel, ex, sid, status)
+            return dict(rel=str(rel), rows=rows, feedback=f"{rel}: exercise {ex}: note: {status}\n", student_id=sid,
+                        exercise=ex, flags=flags, code=code)
+        log = self.execute(cells, spec["answers"])
         declared = log.get("meta", {}).get("student_id")
         if self.roster is not None:
             sid = where["graded_id"]
