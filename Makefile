@@ -112,7 +112,7 @@ test-build: $(ENV_STAMP)
 # solutions' full marks, and adversarial submissions graded in their sandboxes. One worker
 # a file (`--dist loadfile`): the adversarial set is graded once, by the worker of its file.
 test-grading: $(ENV_STAMP)
-	$(PY) -m pytest -q -rs -p no:cacheprovider -n 2 --dist loadfile -m grading tests/test_grading.py tests/test_homework.py tests/test_student_pack.py
+	$(PY) -m pytest -q -rs -p no:cacheprovider -n 2 --dist loadfile -m grading tests/test_grading.py tests/test_homework.py tests/test_student_pack.py tests/test_gradescope.py
 
 # Every page of the HTML book in headless Chromium, offline (tests/test_browser.py), and
 # every explorable moved by its slider (tests/test_explorables_browser.py), the two files
@@ -190,3 +190,9 @@ grade: homework
 .PHONY: student-pack
 student-pack: $(ENV_STAMP)
 	$(PY) tools/student_pack.py
+
+# Gradescope autograder zips, one per exercise (README, "For instructors"):
+# book/_build/gradescope/ex16-N.zip (outside git).
+.PHONY: gradescope
+gradescope: $(ENV_STAMP)
+	$(PY) tools/gradescope.py

@@ -441,7 +441,7 @@ class Grader:
         lines.append(f"total {total:g}/{sum(r['max_points'] for r in rows):g}")
         status = "; ".join(log.get("events", [])) or "graded"
         out = [dict(notebook=str(rel), exercise=ex, student_id=sid, variant=vidx, test=r["test"], points=r["points"],
-                    max_points=r["max_points"], status=status) for r in rows]
+                    max_points=r["max_points"], status=status, message=r["message"]) for r in rows]
         return dict(rel=str(rel), rows=out, feedback="\n".join(lines) + "\n", student_id=sid, exercise=ex,
                     flags=flags, code=code)
 

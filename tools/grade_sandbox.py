@@ -211,7 +211,7 @@ def bwrap_path() -> str | None:
         return None
     probe = subprocess.run([bwrap, "--unshare-all", "--unshare-user", "--uid", str(UID), "--gid", str(GID),
                             "--disable-userns", "--cap-drop", "ALL", "--ro-bind", "/usr", "/usr",
-                            *_usr_links(), "--dev", "/dev", "true"], capture_output=True)
+                            *_usr_links(), "--proc", "/proc", "--dev", "/dev", "true"], capture_output=True)
     return bwrap if probe.returncode == 0 else None
 
 
@@ -276,7 +276,7 @@ def sandbox_command(bwrap: str, rundir: Path, limits: Limits, inner: list[str]) 
            "--perms", "0700", "--size", tmp, "--tmpfs", "/home/student", *mounts(),
            *[a for f in sorted(warm_matplotlib().glob("fontlist-*.json")) for a in ("--ro-bind", str(f), f"/tmp/mpl/{f.name}")],
            "--bind", str(rundir), str(rundir), "--chdir", "/home/student"]
-    for k, v in SANDBOX_ENV.items():
+    for k, v in dict(SANDBOX_ENV, PYTHONPATH=str((ROOT / "lib").resolve())).items():
         cmd += ["--setenv", k, v]
     # prlimit: one process's address space, so that a single huge allocation is a MemoryError the
     # student can read (the cgroup bounds the whole tree)
@@ -308,7 +308,7 @@ def kernel_manager(rundir: Path, command_prefix):
             # the kernel only reads the connection file: it owns nothing it could grow
             os.chown(cf, UID, GID)
             os.chmod(cf, 0o444)
-            inner = [sys.executable, "-I", "-m", "ipykernel_launcher", "-f", str(cf),
+            inner = [sys.executable, "-s", "-m", "ipykernel_launcher", "-f", str(cf),
                      "--IPKernelApp.log_level=CRITICAL", "--HistoryManager.enabled=False"]
             return command_prefix(inner)
 
@@ -413,9 +413,24 @@ def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str 
     os.chown(rundir, UID, GID)  # see the module's docstring: not owned by the kernel's outside uid
     os.chmod(rundir, 0o777)
 
+    launch_env = None
+    if bwrap is None and os.geteuid() == 0 and shutil.which("setpriv"):
+        # no namespaces here (a Docker container, e.g. Gradescope's): at least another uid,
+        # no capability, a clean environment; the container bounds the rest
+        os.chmod(workdir, 0o711)  # the kernel's uid passes through to its home, and sees nothing else
+        home = workdir / "home"
+        home.mkdir()
+        os.chown(home, UID, GID)
+        launch_env = dict(SANDBOX_ENV, HOME=str(home), TMPDIR=str(home), MPLCONFIGDIR=str(home / "mpl"),
+                          IPYTHONDIR=str(home / "ipython"), PYTHONPATH=str((ROOT / "lib").resolve()))
+
     def prefix(inner):
         if bwrap is None:
-            return inner
+            if launch_env is None:
+                return inner
+            return join_cgroup(cgroup, ["prlimit", f"--as={limits.memory_mb << 20}", "--", "setpriv", f"--reuid={UID}",
+                                        f"--regid={GID}", "--clear-groups", "--inh-caps=-all", "--bounding-set=-all",
+                                        "--no-new-privs", *inner])
         return join_cgroup(cgroup, sandbox_command(bwrap, rundir, limits, inner))
 
     km = kernel_manager(rundir, prefix)
@@ -455,10 +470,11 @@ def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str 
 
     watchdog = threading.Timer(limits.notebook, stop)
     t_start = time.monotonic()
-    devnull = open(os.devnull, "wb")
+    devnull = open(os.devnull, "wb") if not os.environ.get("SMALLPERT_GRADE_DEBUG") else None
     try:
         watchdog.start()
-        with client.setup_kernel(stdout=devnull, stderr=devnull, stdin=subprocess.DEVNULL):
+        extra = {} if launch_env is None else dict(env=launch_env, cwd=str(workdir / "home"))
+        with client.setup_kernel(stdout=devnull, stderr=devnull, stdin=subprocess.DEVNULL, **extra):
             from jupyter_core.utils import run_sync
 
             os.chmod(rundir, 0o555)  # sockets bound: the kernel can create nothing more here
@@ -542,7 +558,8 @@ def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str 
             km.context.destroy(linger=0)
         except Exception:  # noqa: BLE001
             pass
-        devnull.close()
+        if devnull is not None:
+            devnull.close()
     log["seconds"] = round(time.monotonic() - t_start, 2)
     if keep_outputs:  # for the tests: what each cell printed
         log["outputs"] = [[o.get("text") or o.get("evalue") or str(o.get("data", ""))[:500] for o in c.get("outputs", [])]
