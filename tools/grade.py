@@ -145,7 +145,7 @@ def verified_spec(ex: str) -> dict:
             want = [{k: t.get(k) for k in ("test", "points", "code")} for t in want]
             problems = []
             if got != want:
-                diff = next((w["test"] for g, w in zip(got, want) if g != w), None) or "the number of tests"
+                diff = next((w["test"] for g, w in zip(got, want, strict=False) if g != w), None) or "the number of tests"
                 problems.append(f"its tests differ from the master's ({diff})")
             if spec.get("exercise") != ex:
                 problems.append(f"it names exercise {spec.get('exercise')!r}")
@@ -495,7 +495,7 @@ def similarity_flags(results: list[dict], threshold: float) -> dict[str, list[st
     try:
         from copydetect import CodeFingerprint, compare_files
     except ImportError:
-        return {"": [f"similarity not checked: copydetect is not installed"]}
+        return {"": ["similarity not checked: copydetect is not installed"]}
     out: dict[str, list[str]] = {}
     by_ex: dict[str, list[dict]] = {}
     for r in results:
