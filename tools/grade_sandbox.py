@@ -102,7 +102,9 @@ class Cgroup:
         for fstype, mnt, _ in mounts:  # v2 first, where its controllers are available
             if fstype != "cgroup2":
                 continue
-            base = Path(mnt) / own.get("", "/").lstrip("/")
+            # the mount's root: the machine's root cgroup (exempt from v2's rule that a cgroup
+            # with controllers for its children holds no process), or a container's own root
+            base = Path(mnt)
             try:
                 avail = set((base / "cgroup.controllers").read_text().split())
                 if not {"memory", "pids", "cpu"} <= avail:
@@ -111,7 +113,19 @@ class Cgroup:
                 sub = (base / "cgroup.subtree_control").read_text().split()
                 missing = [c for c in ("memory", "pids", "cpu") if c not in sub]
                 if missing:
-                    (base / "cgroup.subtree_control").write_text(" ".join("+" + c for c in missing))
+                    try:
+                        (base / "cgroup.subtree_control").write_text(" ".join("+" + c for c in missing))
+                    except OSError:
+                        # a container's root cgroup holds its processes: move them into a leaf
+                        # first (as docker-in-docker does), then give the controllers to children
+                        leaf = base / "smallpert-grader-init"
+                        leaf.mkdir(exist_ok=True)
+                        for pid in (base / "cgroup.procs").read_text().split():
+                            try:
+                                (leaf / "cgroup.procs").write_text(pid)
+                            except OSError:
+                                pass
+                        (base / "cgroup.subtree_control").write_text(" ".join("+" + c for c in missing))
                 d = base / name
                 d.mkdir()
                 (d / "memory.max").write_text(str(limits.memory_mb << 20))
