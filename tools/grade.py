@@ -414,7 +414,9 @@ class Grader:
         declared = log.get("meta", {}).get("student_id")
         if self.roster is not None:
             sid = where["graded_id"]
-            if declared is not None and declared.strip() != sid:
+            if declared is None and log.get("cells"):
+                flags.append("no STUDENT_ID declared in the notebook")
+            elif declared is not None and declared.strip() != sid:
                 flags.append(f"declared STUDENT_ID {declared!r} differs from {sid!r} of the {where['layout']} name")
         else:
             sid = declared if declared is not None else ""
