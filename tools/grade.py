@@ -456,7 +456,8 @@ class Grader:
             cg = sandbox.Cgroup.create(name, self.limits)
         try:
             with tempfile.TemporaryDirectory(prefix="grade-") as tmp:
-                return sandbox.execute(cells, names, self.limits, self.bwrap, cg, Path(tmp))
+                return sandbox.execute(cells, names, self.limits, self.bwrap, cg, Path(tmp),
+                                       drop_uid=not self.args.no_sandbox)
         finally:
             if cg is not None:
                 cg.remove()

@@ -305,6 +305,21 @@ def join_cgroup(cgroup: Cgroup | None, cmd: list[str]) -> list[str]:
     return ["/bin/sh", "-c", script, "sh", *[str(p) for p in cgroup.procs], "--", *cmd]
 
 
+_DROP: list[bool] = []
+
+
+def can_drop_uid() -> bool:
+    """Without namespaces, as root: can the kernel run as uid 65534 (setpriv), reaching Python?"""
+    if not _DROP:
+        ok = os.geteuid() == 0 and shutil.which("setpriv") is not None
+        if ok:
+            r = subprocess.run(["setpriv", f"--reuid={UID}", f"--regid={GID}", "--clear-groups", "--inh-caps=-all",
+                                sys.executable, "-c", "import ipykernel"], capture_output=True, cwd="/")
+            ok = r.returncode == 0
+        _DROP.append(ok)
+    return _DROP[0]
+
+
 # --- the kernel manager and the export ------------------------------------------------------------
 
 def kernel_manager(rundir: Path, command_prefix):
@@ -414,7 +429,7 @@ def parse_export(payload, names: list[str]) -> tuple[dict, dict]:
 
 
 def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str | None, cgroup: Cgroup | None,
-            workdir: Path, keep_outputs: bool = False) -> dict:
+            workdir: Path, keep_outputs: bool = False, drop_uid: bool = True) -> dict:
     """Run the student's code cells one by one in a sandboxed kernel; after each cell export the
     answer variables. Returns the grader's own log: {cells, events, answers, meta}."""
     import nbformat
@@ -428,7 +443,7 @@ def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str 
     os.chmod(rundir, 0o777)
 
     launch_env = None
-    if bwrap is None and os.geteuid() == 0 and shutil.which("setpriv"):
+    if bwrap is None and drop_uid and can_drop_uid():
         # no namespaces here (a Docker container, e.g. Gradescope's): at least another uid,
         # no capability, a clean environment; the container bounds the rest
         os.chmod(workdir, 0o711)  # the kernel's uid passes through to its home, and sees nothing else
