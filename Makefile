@@ -145,7 +145,7 @@ test-build: $(DEV_STAMP)
 # solutions' full marks, and adversarial submissions graded in their sandboxes. One worker
 # a file (`--dist loadfile`): the adversarial set is graded once, by the worker of its file.
 test-grading: $(DEV_STAMP)
-	$(PY) -m pytest -q -rs $(JUNIT) -p no:cacheprovider -n 2 --dist loadfile -m grading tests/test_grading.py tests/test_homework.py
+	$(PY) -m pytest -q -rs $(JUNIT) -p no:cacheprovider -n 2 --dist loadfile -m grading tests/test_grading.py tests/test_homework.py tests/test_student_pack.py tests/test_gradescope.py
 
 # Every page of the HTML book in headless Chromium, offline (tests/test_browser.py), and
 # every explorable moved by its slider (tests/test_explorables_browser.py), the two files
@@ -204,8 +204,26 @@ clean:
 homework: $(DEV_STAMP)
 	$(PY) tools/homework.py
 
-# make grade SUBMISSIONS=dir GRADES=file.csv [UNSAFE=1]: each notebook in its own sandbox.
+# make grade SUBMISSIONS=dir GRADES=file.csv [ROSTER=roster.csv] [JOBS=2] [CELL_S=60]
+# [NOTEBOOK_S=180] [MEMORY_MB=3072] [PIDS=256] [CPUS=1] [TMP_MB=256] [UNSAFE=1] [NO_CGROUP=1]:
+# each notebook in its own sandbox and cgroup (README, "For instructors").
 SUBMISSIONS ?= submissions
 GRADES      ?= grades.csv
 grade: homework
-	$(PY) tools/grade.py $(SUBMISSIONS) $(GRADES) $(if $(UNSAFE),--unsafe)
+	$(PY) tools/grade.py $(SUBMISSIONS) $(GRADES) $(if $(ROSTER),--roster $(ROSTER)) $(if $(JOBS),--jobs $(JOBS)) \
+	  $(if $(CELL_S),--cell-timeout $(CELL_S)) $(if $(NOTEBOOK_S),--notebook-timeout $(NOTEBOOK_S)) \
+	  $(if $(MEMORY_MB),--memory-mb $(MEMORY_MB)) $(if $(PIDS),--pids $(PIDS)) $(if $(CPUS),--cpus $(CPUS)) \
+	  $(if $(TMP_MB),--tmp-mb $(TMP_MB)) $(if $(UNSAFE),--unsafe) $(if $(NO_CGROUP),--no-cgroup)
+
+# The student distribution (README, "For students"): the book, the library and the release,
+# without solutions, masters, hidden tests, autograder files or reference computations;
+# book/_build/student-pack/ and book/_build/student-pack.tar.gz (outside git).
+.PHONY: student-pack
+student-pack: $(DEV_STAMP)
+	$(PY) tools/student_pack.py
+
+# Gradescope autograder zips, one per exercise (README, "For instructors"):
+# book/_build/gradescope/ex16-N.zip (outside git).
+.PHONY: gradescope
+gradescope: $(DEV_STAMP)
+	$(PY) tools/gradescope.py
