@@ -139,8 +139,12 @@ test-explore: $(ENV_STAMP)
 
 # Chapters (chapters/*.md) open as notebooks; saving writes both the chapter and its paired
 # book/notebooks/*.ipynb (jupytext.toml). Run `make` afterwards to rebuild reproducibly.
+# The lab's settings are the pack's (etc/jupyter): nbgrader's menus, sidebars and server
+# extensions off (students need none of them; `make homework` runs nbgrader itself), no news
+# or update popup.
 lab: $(ENV_STAMP)
-	$(PY) -m jupyter lab --notebook-dir=$(CURDIR) $(LAB_ARGS) $$([ "$$(id -u)" = 0 ] && echo --allow-root)
+	JUPYTER_CONFIG_PATH=$(CURDIR)/etc/jupyter $(PY) -m jupyter lab --notebook-dir=$(CURDIR) \
+	  --LabApp.app_settings_dir=$(CURDIR)/etc/jupyter/lab-settings $(LAB_ARGS) $$([ "$$(id -u)" = 0 ] && echo --allow-root)
 
 # The HTML book (Jupyter Book 1.x, offline): renders the committed notebooks, executes
 # nothing; incremental. Its date (footer, PDF title page) is the last commit's, so a

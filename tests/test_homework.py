@@ -1,30 +1,42 @@
-"""Homework 16.1-16.8 (issue 9): the solutions score full marks for several variants, the
-release scores zero, each classic mistake fails the test meant for it with a message that
-names it, and the build is byte-identical.
+"""Homework 16.1-16.8 (issues 9 and 20): the solutions score full marks for several variants,
+the release scores zero, each classic mistake fails the test meant for it with a message that
+names it, the self-checks hold no reference value, the variants spread over a class, the
+release shows what a student should see (hints folded, a failed check one message), and the
+build is byte-identical.
 
 The solutions run here in-process (the masters' code cells, test cells left out); the
-tests then run on their answers exactly as ``make grade`` runs them on exported data.
+tests then run on their answers exactly as ``make grade`` runs them on exported data. The
+reference answers come from ``tools/homework_reference.py`` (the instructors' side).
 """
 
+import gc
+import itertools
 import json
 import math
+import random
 import re
+import shutil
 import subprocess
 import sys
+import types
 from pathlib import Path
 
 import jupytext
+import nbformat
 import numpy as np
 import pytest
 
 from smallpert import homework
-from smallpert.homework import ANSWERS, EXERCISES, Checker, CheckFailure, variant_index
+from smallpert.homework import (ANSWERS, EXERCISES, N_VARIANTS, Checker, CheckFailure, HomeworkError,
+                                variant_index)
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
 import grade  # noqa: E402
+import homework_reference as ref  # noqa: E402
 
 pytestmark = pytest.mark.grading
+RELEASE = ROOT / "book" / "homework" / "student"
 
 
 def ids_for(ex, wanted=(1, 2)):
@@ -39,10 +51,15 @@ def ids_for(ex, wanted=(1, 2)):
     return [out[v] for v in wanted]
 
 
+def class_ids(n=40, seed=20):
+    rng = random.Random(seed)
+    return [f"s{rng.randrange(10**6):06d}" for _ in range(n)]
+
+
 _CACHE = {}
 
 
-def solve(ex, sid=""):
+def solve(ex, sid):
     """Run the master's code cells (not the tests) with STUDENT_ID = sid; return the answers."""
     if (ex, sid) not in _CACHE:
         import matplotlib
@@ -55,7 +72,8 @@ def solve(ex, sid=""):
                 continue
             src = cell.source.replace('STUDENT_ID = ""', f"STUDENT_ID = {sid!r}")
             exec(compile(src, f"<{ex}>", "exec"), ns)
-        _CACHE[ex, sid] = {n: np.asarray(ns[n]) for n in ANSWERS[ex] if n in ns and ns[n] is not Ellipsis}
+        _CACHE[ex, sid] = {n: (ns[n] if isinstance(ns[n], str) else np.asarray(ns[n]))
+                           for n in ANSWERS[ex] if n in ns and ns[n] is not Ellipsis}
     return dict(_CACHE[ex, sid])
 
 
@@ -67,133 +85,352 @@ def score(ex, sid, answers):
     return {r["test"]: r for r in grade.run_tests(spec(ex), sid, answers)}
 
 
+SID = "s000001"
+
+
+def failing(ex, answers, sid=SID):
+    rows = score(ex, sid, answers)
+    return {t: r["message"] for t, r in rows.items() if r["points"] < r["max_points"]}
+
+
+# --- variants ---------------------------------------------------------------------------------
+
 def test_variant_rule():
-    assert all(variant_index(ex, "") == 0 and variant_index(ex, "Default") == 0 for ex in EXERCISES)
+    for ex in EXERCISES:
+        for bad in ("", "  ", "default", "Default"):
+            with pytest.raises(HomeworkError, match="student id"):
+                variant_index(ex, bad)
+        with pytest.raises(HomeworkError):
+            Checker(ex, "")
     assert variant_index("ex16-1", " S123 ") == variant_index("ex16-1", "s123")  # stripped, case-blind
-    seen = {variant_index("ex16-1", f"s{k}") for k in range(50)}
-    assert seen == {1, 2, 3}  # every non-default variant is handed out
-    assert homework.variant("ex16-1")["condition"] == "2" and homework.variant("ex16-1")["static_margin"] == 0.22
+    seen = {variant_index("ex16-1", f"s{k}") for k in range(2000)}
+    assert seen == set(range(1, N_VARIANTS + 1))  # every variant handed out, never 0
+    assert homework.variant("ex16-1", index=0)["static_margin"] == 0.22  # the book's, for the worked answers
 
 
 @pytest.mark.parametrize("ex", EXERCISES)
+def test_class_shares_few_variants(ex):
+    """Over 40 random ids, at most 5 % of the pairs of students share a variant."""
+    idx = [variant_index(ex, s) for s in class_ids()]
+    pairs = list(itertools.combinations(idx, 2))
+    assert sum(a == b for a, b in pairs) / len(pairs) <= 0.05
+
+
+_REFS = {}
+
+
+def refs(ex, k):
+    if (ex, k) not in _REFS:
+        _REFS[ex, k] = ref.reference(ex, index=k)[0]
+    return _REFS[ex, k]
+
+
+def _agree(ex, name, a, b):
+    s = ANSWERS[ex][name]
+    if s.choices:
+        return a == b
+    a, b = np.asarray(a), np.asarray(b)
+    if s.shape is None:
+        a, b = np.sort_complex(a), np.sort_complex(b)
+    return a.shape == b.shape and np.allclose(a, b, rtol=s.rtol, atol=s.atol)
+
+
+@pytest.mark.parametrize("ex", EXERCISES)
+def test_every_answer_depends_on_the_variant(ex):
+    """No graded answer is the same (within its tolerance) for more than 5 % of the pairs of a
+    class's variants, nor equal to the book's (variant 0, printed in the worked answers)."""
+    ks = sorted({variant_index(ex, s) for s in class_ids()})
+    if ex == "ex16-5":
+        ks = ks[:10]  # a nonlinear simulation each
+    names = [n for n in ANSWERS[ex] if n in refs(ex, ks[0])]
+    for name in names:
+        same = sum(_agree(ex, name, refs(ex, a)[name], refs(ex, b)[name]) for a, b in itertools.combinations(ks, 2))
+        limit = 0.05 if not ANSWERS[ex][name].choices else 0.40  # four letters: 1 in 4 by chance
+        assert same / math.comb(len(ks), 2) <= limit, (ex, name, same)
+        if not ANSWERS[ex][name].choices:
+            assert not any(_agree(ex, name, refs(ex, k)[name], refs(ex, 0)[name]) for k in ks), (ex, name)
+
+
+def test_variants_span_conditions():
+    conds = {homework.variant("ex16-1", index=k)["condition"] for k in range(1, N_VARIANTS + 1)}
+    assert conds == {"2", "5", "9", "10"}
+    weights = [homework.variant(ex, index=k)["weight"] for ex in EXERCISES for k in range(1, N_VARIANTS + 1)]
+    assert min(abs(w - 1.0) for w in weights) >= 0.02  # never the book's own numbers
+
+
+# --- marks ---------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("ex", EXERCISES)
 def test_solutions_full_marks_three_variants(ex):
-    for sid in ["", *ids_for(ex)]:
+    for sid in ["instructor-demo", *ids_for(ex)]:
         rows = score(ex, sid, solve(ex, sid))
         lost = {t: r["message"] for t, r in rows.items() if r["points"] != r["max_points"]}
         assert not lost, (ex, sid, lost)
         assert sum(r["max_points"] for r in rows.values()) > 0
 
 
-def test_variants_give_different_numbers():
-    a, b = solve("ex16-1", ""), solve("ex16-1", ids_for("ex16-1")[0])
-    assert not np.allclose(a["zeta_sp"], b["zeta_sp"], rtol=1e-3)
-
-
 @pytest.mark.parametrize("ex", EXERCISES)
 def test_release_scores_zero(ex):
-    rows = score(ex, "", {})
+    rows = score(ex, SID, {})
     assert all(r["points"] == 0 for r in rows.values())
     assert all("not answered yet" in r["message"] for r in rows.values())
 
 
 def test_release_graded_without_running(tmp_path):
-    """The untouched release is recognised (fingerprint) and graded zero, without crashing."""
+    """The untouched release, with an id typed in, is recognised (fingerprint) and graded zero."""
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    for p in RELEASE.glob("*.ipynb"):
+        (subs / p.name).write_text(p.read_text().replace('STUDENT_ID = \\"\\"', 'STUDENT_ID = \\"s000042\\"'))
     out = tmp_path / "z.csv"
-    r = subprocess.run([sys.executable, str(ROOT / "tools" / "grade.py"), str(ROOT / "book" / "homework" / "student"),
-                        str(out), "--unsafe"], capture_output=True, text=True, timeout=300)
+    r = subprocess.run([sys.executable, str(ROOT / "tools" / "grade.py"), str(subs), str(out), "--unsafe"],
+                       capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     lines = out.read_text().splitlines()
-    assert lines[0] == "notebook,exercise,student_id,variant,test,points,max_points,status"
+    assert lines[0].startswith("notebook,exercise,student_id,variant,test,points,max_points")
     rows = [line.split(",") for line in lines[1:]]
     assert {row[1] for row in rows} == set(EXERCISES)
     assert all(float(row[5]) == 0 for row in rows)
     assert "submitted unmodified" in (tmp_path / "z-feedback" / "ex16-1.txt").read_text()
 
 
-def failing(ex, answers):
-    rows = score(ex, "", answers)
-    return {t: r["message"] for t, r in rows.items() if r["points"] < r["max_points"]}
+def test_partial_credit_by_row_and_part():
+    a = solve("ex16-1", SID)
+    a["A_lon"] = a["A_lon"].copy()
+    a["A_lon"][2, 2] *= 1.1  # the M_q terms
+    a["Xu"] = a["Xu"] * 2
+    rows = score("ex16-1", SID, a)
+    assert rows["A_lon: A_lon[q]"]["points"] == 0 and rows["A_lon: A_lon[w]"]["points"] == 1
+    assert sum(r["points"] for t, r in rows.items() if t.startswith("A_lon")) == 3
+    assert sum(r["points"] for t, r in rows.items() if t.startswith("derivatives")) == 4.5
+    assert "row q: the M_q terms" in rows["A_lon: A_lon[q]"]["message"]
 
 
-def test_mistake_zeta_sign_lost():
-    a = solve("ex16-1")
-    z, wn = float(a["zeta_unstable"]), float(a["omega_n_unstable"])
-    a["zeta_unstable"] = np.asarray(abs(z))  # the listing: sqrt(1/(1+(omega/sigma)^2))
-    assert z < 0
-    bad = failing("ex16-1", a)
-    assert set(bad) == {"unstable pair"}
-    assert "sign is lost" in bad["unstable pair"] and "zeta_unstable" in bad["unstable pair"]
-    a["zeta_unstable"], a["omega_n_unstable"] = np.asarray(z), np.asarray(-wn)  # the listing's -sigma/zeta
-    assert "sign is lost" in failing("ex16-1", a)["unstable pair"]
+# --- messages ------------------------------------------------------------------------------------
+
+def test_matrix_message_names_rows_in_words_without_values():
+    a = solve("ex16-1", SID)
+    A = a["A_lon"].copy()
+    A[2, 1] *= 1.2  # M_w terms of row q
+    A[1, 0] *= 0.5  # Z_u terms of row w
+    with pytest.raises(CheckFailure) as err:
+        Checker("ex16-1", SID)("A_lon", A)
+    msg = str(err.value)
+    assert "row w: the Z_u terms" in msg and "row q: the M_w terms" in msg and "2 rows" in msg
+    assert not re.search(r"\d\.\d{3}", msg.replace("tolerance 0.0001", ""))  # no value at all
 
 
-def test_mistake_mode_by_lapack_order():
-    a = solve("ex16-4")
-    for q in ("zeta", "omega_n", "T", "t_half"):
-        a[f"{q}_sp"], a[f"{q}_ph"] = a[f"{q}_ph"], a[f"{q}_sp"]
-    bad = failing("ex16-4", a)
-    assert set(bad) == {"short period", "phugoid"}
-    assert all("LAPACK" in m for m in bad.values())
-
-
-def test_mistake_left_eigenvector():
-    a = solve("ex16-1")
-    refs, wrong, _ = homework.reference("ex16-1")
-    a["chi_sp"] = wrong["chi_sp"]["left"]
-    a["phase_sp_deg"] = np.degrees(np.angle(a["chi_sp"]))
-    bad = failing("ex16-1", a)
-    assert set(bad) == {"phasors"}
-    assert "left eigenvector" in bad["phasors"]
-
-
-def test_mistake_degrees_for_radians():
-    a = solve("ex16-3")
-    for name in ("peak_alpha_deg", "peak_q_deg_s", "theta_15_deg"):
-        a[name] = np.radians(a[name])  # np.degrees forgotten
-    bad = failing("ex16-3", a)
-    assert set(bad) == {"peaks"} and "radians" in bad["peaks"]
-    a = solve("ex16-3")
-    a["delta_e"], a["x"] = np.degrees(a["delta_e"]), np.degrees(1.0) * a["x"]  # break points not converted
-    bad = failing("ex16-3", a)
-    assert "elevator law and response" in bad and "degrees" in bad["elevator law and response"]
-
-
-def test_mistake_modal_start_from_other_mode():
-    a = solve("ex16-2")
-    a["x0_sp"] = a["x0_ph"]
-    bad = failing("ex16-2", a)
-    assert "modal initial conditions" in bad and "LAPACK" in bad["modal initial conditions"]
+def test_check_cell_reports_every_failing_name_and_chains():
+    a = solve("ex16-4", SID)
+    check = Checker("ex16-4", SID)
+    A = a["A_lon"].copy()
+    A[2, 2] *= 1.3  # a wrong M_q: the short period follows from it
+    mine = check.modes_of(A)
+    with pytest.raises(CheckFailure) as err:
+        check.answers(mine, zeta_sp=mine["zeta_sp"], omega_n_sp=mine["omega_n_sp"], T_sp=a["T_sp"] * 2,
+                      t_half_sp=a["t_half_sp"])
+    msg = str(err.value)
+    assert msg.count("does follow from your own earlier answer") == 2
+    assert all(n in msg for n in ("zeta_sp:", "omega_n_sp:", "T_sp:", "t_half_sp: ok"))
 
 
 def test_messages_name_quantity_tolerance_and_value():
-    check = Checker("ex16-1")
+    check = Checker("ex16-1", SID)
     with pytest.raises(CheckFailure) as err:
         check("omega_n_sp", 1.5)
     msg = str(err.value)
     assert msg.startswith("omega_n_sp:") and "found 1.5" in msg and "relative tolerance 0.001" in msg
-    ref = homework.reference("ex16-1")[0]["omega_n_sp"]
-    assert f"{ref:.4f}" not in msg  # never the answer
+    r = ref.reference("ex16-1", SID)[0]["omega_n_sp"]
+    assert f"{r:.4f}" not in msg
     with pytest.raises(CheckFailure, match="expected shape"):
         check("A_lon", np.zeros(3))
     with pytest.raises(CheckFailure, match="NaN"):
         check("zeta_sp", math.nan)
 
 
-def test_build_byte_identical_and_incremental(tmp_path):
-    """One exercise rebuilt into a scratch folder equals the committed files; a second run
-    is a no-op."""
-    cmd = [sys.executable, str(ROOT / "tools" / "homework.py"), "ex16-6", "--out", str(tmp_path)]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
-    for kind, ext in (("student", "ipynb"), ("solutions", "ipynb"), ("autograder", "json")):
-        assert (tmp_path / kind / f"ex16-6.{ext}").read_bytes() == \
-            (ROOT / "book" / "homework" / kind / f"ex16-6.{ext}").read_bytes(), kind
-    again = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
-    assert "up to date" in again.stdout
+def test_tolerance_boundaries():
+    """A value within the tolerance passes wherever the rounding cells fall; one at three
+    times the tolerance fails."""
+    check = Checker("ex16-6", SID)
+    r = ref.reference("ex16-6", SID)[0]["omega_n_sp"]
+    for f in np.linspace(-0.95e-3, 0.95e-3, 41):
+        check("omega_n_sp", r * (1 + f))
+    for f in (-3e-3, 3e-3):
+        with pytest.raises(CheckFailure):
+            check("omega_n_sp", r * (1 + f))
+
+
+def test_mistake_zeta_sign_lost():
+    a = solve("ex16-1", SID)
+    z = float(a["zeta_back"])
+    assert z < 0
+    a["zeta_back"] = np.asarray(abs(z))
+    bad = failing("ex16-1", a)
+    assert set(bad) == {"back-side phugoid: zeta_back"}
+    assert "sign is lost" in bad["back-side phugoid: zeta_back"]
+
+
+def test_mistake_mode_swapped():
+    a = solve("ex16-4", SID)
+    for q in ("zeta", "omega_n", "T", "t_half"):
+        a[f"{q}_sp"], a[f"{q}_ph"] = a[f"{q}_ph"], a[f"{q}_sp"]
+    bad = failing("ex16-4", a)
+    assert len(bad) == 8 and all("eigenvector" in m for m in bad.values())
+
+
+def test_mistake_left_eigenvector_and_radians():
+    a = solve("ex16-1", SID)
+    _, wrong = ref.reference("ex16-1", SID)
+    a["chi_sp"] = wrong["chi_sp"]["left"]
+    a["phase_ph_deg"] = np.radians(a["phase_ph_deg"])
+    bad = failing("ex16-1", a)
+    assert set(bad) == {"phasors: chi_sp", "phasors: phase_ph_deg"}
+    assert "left eigenvector" in bad["phasors: chi_sp"] and "in radians" in bad["phasors: phase_ph_deg"]
+
+
+def test_mistake_degrees_for_radians():
+    a = solve("ex16-3", SID)
+    for name in ("peak_alpha_deg", "peak_q_deg_s", "theta_15_deg"):
+        a[name] = np.radians(a[name])
+    bad = failing("ex16-3", a)
+    assert len(bad) == 3 and all("radians" in m for m in bad.values())
+    a = solve("ex16-3", SID)
+    a["delta_e"], a["x"] = np.degrees(a["delta_e"]), np.degrees(1.0) * a["x"]
+    bad = failing("ex16-3", a)
+    assert set(bad) == {"elevator law and response: delta_e", "elevator law and response: x"}
+    assert all("degrees" in m for m in bad.values())
+
+
+def test_mistake_misprint_and_modal_start():
+    a = solve("ex16-6", SID)
+    _, wrong = ref.reference("ex16-6", SID)
+    a["zeta_sp_217"] = wrong["zeta_sp_217"]["misprint"]
+    assert "16.217a" in failing("ex16-6", a)["approximation 16.217: zeta_sp_217"]
+    a = solve("ex16-2", SID)
+    a["x0_sp"] = a["x0_ph"]
+    bad = failing("ex16-2", a)
+    assert "eigenvector" in bad["modal initial conditions: x0_sp"]
+
+
+# --- nothing the student's code can reach holds a reference value ----------------------------------
+
+def _reachable_numbers(roots, skip):
+    """Every float, complex and array entry reachable from ``roots``: attributes, slots,
+    containers, closures, defaults, gc.get_referents; modules other than smallpert.homework
+    and objects outside it (numpy's own) are not entered."""
+    seen, out, todo = set(skip), [], list(roots)
+    while todo:
+        o = todo.pop()
+        if id(o) in seen:
+            continue
+        seen.add(id(o))
+        if isinstance(o, bool):
+            continue
+        if isinstance(o, (int, float, complex)):
+            out.append(complex(o))
+            continue
+        if isinstance(o, np.ndarray):
+            if o.dtype.kind in "fc":
+                out.extend(complex(z) for z in o.ravel())
+            continue
+        if isinstance(o, str) or isinstance(o, bytes):
+            out.extend(complex(float(m)) for m in re.findall(r"-?\d+\.\d+(?:e-?\d+)?", str(o)))
+            continue
+        if isinstance(o, types.ModuleType) and o is not homework:
+            continue
+        if isinstance(o, type) and getattr(o, "__module__", "") != homework.__name__:
+            continue
+        if isinstance(o, (types.FunctionType, types.MethodType)) and \
+                getattr(o, "__module__", homework.__name__) != homework.__name__:
+            continue
+        if isinstance(o, type(np)):
+            continue
+        for slot in getattr(type(o), "__slots__", ()):
+            if hasattr(o, slot):
+                todo.append(getattr(o, slot))
+        todo.extend(gc.get_referents(o))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("ex", EXERCISES)
+def test_checker_holds_no_reference_value(ex):
+    check = Checker(ex, SID)
+    check.variant  # noqa: B018 - touch the lazy paths too
+    skip = {id(homework.T_SP), id(homework.T_PH), id(homework.T_DOUBLET), id(homework.T_LAT)}  # given grids
+    found = _reachable_numbers([check, homework, type(check), homework._table_file], skip)
+    assert found.size > 10
+    tolerances = {complex(t) for specs in ANSWERS.values() for a in specs.values() for t in (a.rtol, a.atol)}
+    found = np.array([z for z in found if z not in tolerances])  # the declared tolerances are public
+    answers, _ = ref.reference(ex, SID)
+    for name, value in answers.items():
+        if isinstance(value, str):
+            continue
+        for r in np.asarray(value, dtype=complex).ravel():
+            if abs(r) < 1e-6 or min(abs(r - k) for k in (-1, 0, 1)) < 1e-9:
+                continue  # zeros and the unit entries of a matrix (structure, not an answer)
+            hits = found[np.abs(found - r) <= 1e-4 * abs(r)]
+            assert hits.size == 0, (ex, name, r, hits[:3])
+
+
+def test_checker_exposes_no_reference_method():
+    check = Checker("ex16-1", SID)
+    public = {n for n in dir(check) if not n.startswith("__")}
+    assert not any("ref" in n.lower() or "cache" in n.lower() for n in public)
+    assert not hasattr(homework, "reference")
+
+
+# --- what the student sees ------------------------------------------------------------------------
+
+def test_release_hints_are_html_details():
+    hints = 0
+    for ex in EXERCISES:
+        nb = nbformat.read(RELEASE / f"{ex}.ipynb", as_version=4)
+        md = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+        assert ":::" not in md, ex
+        hints += md.count("<details><summary>Hint:")
+        assert md.count("<details>") == md.count("</details>"), ex
+        assert "How points are given" in md and "Where the inputs are" in md, ex
+    assert hints >= 14
 
 
 def test_release_has_no_solutions():
     for ex in EXERCISES:
-        text = (ROOT / "book" / "homework" / "student" / f"{ex}.ipynb").read_text()
-        assert "BEGIN SOLUTION" not in text and "HIDDEN TESTS" not in text
+        text = (RELEASE / f"{ex}.ipynb").read_text()
+        assert "BEGIN SOLUTION" not in text and "HIDDEN TESTS" not in text and "check.letter" not in text
         assert "= ..." in text and re.search(r"check(\.\w+)?\(", text)
+
+
+def test_failed_check_in_a_real_kernel_is_one_message_and_run_all_goes_on():
+    """The release run in a kernel (nbclient, as JupyterLab's Run All): every failing check
+    shows its message alone, no traceback into the library, and the cells after it run."""
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(RELEASE / "ex16-6.ipynb", as_version=4)
+    for c in nb.cells:
+        if c.cell_type == "code":
+            c.source = c.source.replace('STUDENT_ID = ""', f'STUDENT_ID = "{SID}"')
+    NotebookClient(nb, timeout=120, kernel_name="python3").execute(cwd=str(RELEASE))
+    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"]
+    tests = [c for c in nb.cells if "test" in c.metadata.get("tags", [])]
+    assert len(errors) == len(tests) >= 4
+    for e in errors:
+        text = "\n".join(e.traceback)
+        assert "not answered yet" in text and "Traceback" not in text and "homework.py" not in text
+        assert len(e.traceback) <= 3
+    assert all(c.execution_count for c in nb.cells if c.cell_type == "code")  # Run All went on
+
+
+# --- the build ---------------------------------------------------------------------------------------
+
+def test_build_byte_identical_and_incremental(tmp_path):
+    """One exercise rebuilt into a scratch folder equals the committed files; a second run
+    is a no-op."""
+    cmd = [sys.executable, str(ROOT / "tools" / "homework.py"), "ex16-6", "--out", str(tmp_path)]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    for kind, ext in (("student", "ipynb"), ("solutions", "ipynb"), ("autograder", "json"), ("checks", "json")):
+        assert (tmp_path / kind / f"ex16-6.{ext}").read_bytes() == \
+            (ROOT / "book" / "homework" / kind / f"ex16-6.{ext}").read_bytes(), kind
+    again = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    assert "up to date" in again.stdout
+    shutil.rmtree(tmp_path / "checks")

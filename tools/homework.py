@@ -12,7 +12,9 @@ nbgrader's ``generate_assignment`` makes the student version from it; this tool 
 - ``book/homework/student/ex16-N.ipynb``: the release (solutions and hidden tests removed);
 - ``book/homework/solutions/ex16-N.ipynb``: the master executed (every test passes);
 - ``book/homework/autograder/ex16-N.json``: the tests with their points (hidden ones too),
-  the answer names and the release's fingerprint (to recognise an unmodified submission).
+  the answer names and the release's fingerprint (to recognise an unmodified submission);
+- ``book/homework/checks/ex16-N.json``: the salted hashes the self-checks compare with, for
+  every variant (``tools/homework_reference.py``); no reference value.
 
 Incremental by content hash (the master, this tool, the library and the data); byte-identical
 outputs (stable cell ids, no timing metadata, fixed environment as in the Makefile).
@@ -29,7 +31,8 @@ import subprocess
 import sys
 import tempfile
 import time
-from concurrent.futures import ThreadPoolExecutor
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from pathlib import Path
 
 from kernel_state import kernel_env, number_like_a_fresh_kernel
@@ -38,13 +41,15 @@ ROOT = Path(__file__).resolve().parents[1]
 MASTERS = ROOT / "chapters" / "homework"
 OUT = ROOT / "book" / "homework"
 STATE = OUT / ".build-state.json"
-TEST_HEADER = re.compile(r"^#\s*test:\s*(?P<name>.+?)\s*\((?P<points>\d+(?:\.\d+)?)\s*points?\)\s*$")
+TEST_HEADER = re.compile(r"^#\s*test:\s*(?P<name>.+?)\s*\((?P<points>\d+(?:\.\d+)?)\s*points?"
+                         r"(?:;\s*(?P<each>\d+(?:\.\d+)?)\s+each:\s*(?P<parts>[^)]+))?\)\s*$")
 STUDENT_ID_LINE = re.compile(r"^STUDENT_ID\s*=.*$", re.M)
+DEMO_ID = "instructor-demo"  # the id the executed solutions are shown for (a variant like any other)
 TIMEOUT = 120
 
 
 def common_inputs() -> list[Path]:
-    files = [Path(__file__), Path(__file__).with_name("kernel_state.py"), ROOT / "environment.txt", ROOT / "matplotlibrc"]
+    files = [Path(__file__), Path(__file__).with_name("kernel_state.py"), Path(__file__).with_name("homework_reference.py"), ROOT / "environment.txt", ROOT / "matplotlibrc"]
     files += sorted((ROOT / "lib" / "smallpert").rglob("*.py"))
     files += sorted((ROOT / "data").rglob("*.toml"))
     return files
@@ -72,7 +77,13 @@ def read_master(path: Path):
             m = TEST_HEADER.match(cell.source.splitlines()[0])
             if not m:
                 raise SystemExit(f"{path}: cell {i} is tagged test but its first line is not "
-                                 "'# test: NAME (P points)'")
+                                 "'# test: NAME (P points)' or '# test: NAME (P points; E each: a b c)'")
+            if m["parts"] and abs(float(m["each"]) * len(m["parts"].split()) - float(m["points"])) > 1e-9:
+                raise SystemExit(f"{path}: cell {i}: {m['each']} each for {len(m['parts'].split())} parts "
+                                 f"is not {m['points']} points")
+            # a failing check must not stop Run All (JupyterLab and nbclient honour this tag)
+            if "raises-exception" not in tags:
+                cell.metadata["tags"] = [*tags, "raises-exception"]
             cell.metadata["nbgrader"] = dict(grade=True, grade_id=f"{ex}-test-{i:03d}", locked=True,
                                              points=float(m["points"]), schema_version=3, solution=False, task=False)
     return nb
@@ -89,6 +100,9 @@ def code_fingerprint(nb) -> str:
 
 
 def tests_of(nb, hidden: bool = True) -> list[dict]:
+    """The autograder's tests: one per test cell, or one per part where the header declares
+    parts (``# test: NAME (P points; E each: a b c)``): that part's code starts with
+    ``check.only("a")``, so the checks judge part a alone (partial credit)."""
     out = []
     for c in nb.cells:
         md = c.get("metadata", {}).get("nbgrader", {})
@@ -97,9 +111,44 @@ def tests_of(nb, hidden: bool = True) -> list[dict]:
             if not hidden:
                 src = re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS\n?", "", src, flags=re.S)
             src = re.sub(r"^### (BEGIN|END) HIDDEN TESTS\n?", "", src, flags=re.M)
-            name = TEST_HEADER.match(src.splitlines()[0])["name"]
-            out.append(dict(test=name, points=md["points"], cell=c["id"], code=src))
+            m = TEST_HEADER.match(src.splitlines()[0])
+            if m["parts"]:
+                for part in m["parts"].split():
+                    out.append(dict(test=f"{m['name']}: {part}", points=float(m["each"]), cell=c["id"],
+                                    code=f"check.only({part!r})\n" + src))
+            else:
+                out.append(dict(test=m["name"], points=md["points"], cell=c["id"], code="check.only(None)\n" + src))
     return out
+
+
+def points_cell(nb):
+    """The statement of how points are given, from the test headers (the master declares them)."""
+    import nbformat
+
+    lines, total = [], 0.0
+    for c in nb.cells:
+        if "test" not in c.get("metadata", {}).get("tags", []):
+            continue
+        m = TEST_HEADER.match(c.source.splitlines()[0])
+        total += float(m["points"])
+        if m["parts"]:
+            lines.append(f"- {m['name']}: {float(m['points']):g} points, {float(m['each']):g} for each of "
+                         + ", ".join(f"`{p}`" for p in m["parts"].split()))
+        else:
+            lines.append(f"- {m['name']}: {float(m['points']):g} points, all or nothing")
+    text = (f"**How points are given** ({total:g} in all). Each self-check cell below is one test; `make grade` "
+            "runs the same checks on your saved answers. A check that fails shows why and does not stop "
+            "Run All.\n\n" + "\n".join(lines))
+    return nbformat.v4.new_markdown_cell(text)
+
+
+def hints_are_html(path: Path, nb) -> None:
+    """Hints are <details> blocks, which JupyterLab, the HTML book and the PDF all fold; a MyST
+    directive would show as raw ::: text in JupyterLab."""
+    for c in nb.cells:
+        if c.get("cell_type") == "markdown" and ":::" in c.source:
+            raise SystemExit(f"{path}: a markdown cell uses ':::' (write hints as <details><summary>Hint: ..."
+                             "</summary> ... </details>)")
 
 
 def clean(nb, *, outputs: bool):
@@ -158,6 +207,12 @@ def execute(ex: str, nb) -> None:
                             extra_arguments=["--IPKernelApp.log_level=ERROR",
                                              "--InlineBackend.figure_formats=svg"])
     client.execute(env=env)
+    errors = [i for i, c in enumerate(nb.cells) if c.get("cell_type") == "code"
+              and any(o.get("output_type") == "error" for o in c.get("outputs", []))]
+    if errors:
+        out = next(o for o in nb.cells[errors[0]].outputs if o.get("output_type") == "error")
+        raise SystemExit(f"homework: {ex}: the solution fails in cell {errors[0]}: {out.get('ename')}: "
+                         f"{out.get('evalue')}")
     number_like_a_fresh_kernel(nb)
 
 
@@ -183,17 +238,40 @@ def main(argv=None) -> int:
     keys = {p.stem: hashlib.sha256((common + digest([p])).encode()).hexdigest() for p in masters}
     stale = [p for p in masters if state.get(p.stem) != keys[p.stem] or not all(
         (OUT / kind / f"{p.stem}.{ext}").exists() for kind, ext in
-        (("student", "ipynb"), ("solutions", "ipynb"), ("autograder", "json")))]
+        (("student", "ipynb"), ("solutions", "ipynb"), ("autograder", "json"), ("checks", "json")))]
     if not stale:
         print("homework: up to date")
         return 0
     nbs = {p.stem: read_master(p) for p in stale}
+    for p in stale:
+        hints_are_html(p, nbs[p.stem])
+        nbs[p.stem].cells.insert(1, points_cell(nbs[p.stem]))
+    # the self-checks' hash tables first: the solutions' checks read them
+    import homework_reference
+
+    checks = OUT / "checks"
+    checks.mkdir(parents=True, exist_ok=True)
+    # two processes (the references are Python-bound); the slowest (16.5's 40 nonlinear flights) first
+    order = sorted(nbs, key=lambda ex: (ex != "ex16-5", ex))
+    with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("fork")) as pool:
+        tables = dict(zip(order, pool.map(homework_reference.table, order)))
+    for ex, tab in tables.items():
+        (checks / f"{ex}.json").write_text(json.dumps(tab, indent=0, sort_keys=True) + "\n")
+    os.environ["SMALLPERT_HOMEWORK_CHECKS"] = str(checks)
     with tempfile.TemporaryDirectory(prefix="homework-") as work:
         released = release({ex: clean(json_copy(nb), outputs=False) for ex, nb in nbs.items()}, Path(work))
+    for nb in nbs.values():
+        for c in nb.cells:
+            if c.get("cell_type") == "code":
+                c.source = STUDENT_ID_LINE.sub(lambda m: m[0].replace('""', f'"{DEMO_ID}"', 1), c.source)
     with ThreadPoolExecutor(max_workers=2) as pool:
         list(pool.map(lambda ex: execute(ex, nbs[ex]), nbs))
     for ex, nb in nbs.items():
         student = clean(released[ex], outputs=False)
+        # the kernel's language_info, as the executed solution got it: JupyterLab writes it into
+        # a notebook that lacks it when the kernel starts, and the tab would show as modified
+        if "language_info" in nb.metadata:
+            student.metadata["language_info"] = json_copy_dict(nb.metadata["language_info"])
         write_nb(student, OUT / "student" / f"{ex}.ipynb")
         write_nb(clean(nb, outputs=True), OUT / "solutions" / f"{ex}.ipynb")
         from smallpert.homework import ANSWERS
@@ -207,6 +285,10 @@ def main(argv=None) -> int:
     STATE.write_text(json.dumps(dict(sorted(state.items())), indent=1) + "\n")
     print(f"homework: {len(stale)} exercise(s) in {time.perf_counter() - t0:.1f} s")
     return 0
+
+
+def json_copy_dict(d):
+    return json.loads(json.dumps(d))
 
 
 def json_copy(nb):

@@ -1,53 +1,139 @@
-"""Homework 16.1-16.8: variants, reference answers and the self-checks' messages.
+"""Homework 16.1-16.8, the student's side: variants, answer declarations and self-checks.
 
-Each exercise declares its answer variables (:data:`ANSWERS`). A student's parameters come
-from a *variant*, chosen from the student id by :func:`variant_index` (documented there);
-the empty id (or ``"default"``) gives variant 0, the source's own data. The references are
-computed here, with the library, for the variant at hand; :class:`Checker` compares an
-answer with its reference and, when it is wrong, says in words which quantity, what
-tolerance, what was found and, for the classic mistakes, what probably went wrong. It never
-prints the reference value itself.
+Nothing here holds or computes a reference answer. A self-check compares *salted hashes*:
+the student's value is rounded to a cell of the answer's tolerance (:func:`cell_key`) and
+hashed with the variant's salt; the instructors' build (``tools/homework.py`` with
+``tools/homework_reference.py``) stored the hashes of every cell that meets the tolerance
+interval around the right value (so a value within tolerance passes whatever rounding
+boundary lies near it), and the hashes of the classic mistakes, in
+``book/homework/checks/ex16-N.json``. A matrix is hashed entry by entry, so a message can
+name the wrong rows in words; a time history at fixed sample times.
 
-The same checks run in the student's notebook (feedback) and in ``make grade`` (marks),
-where they see only the answers exported as data (tools/grade.py).
+A hash of a low-entropy number can be inverted by trying every cell; the key stretching
+(PBKDF2) makes that cost minutes an entry, not a single line of code. Marks come from
+``make grade``, which runs the same checks outside the student's kernel.
+
+Variants (:func:`variant_index`): an empty id or ``"default"`` is refused (variant 0, the
+source's data, is printed in the worked answers); any other id gets one of
+:data:`N_VARIANTS` variants, drawn once per exercise from a seeded generator.
 """
 
 from __future__ import annotations
 
 import hashlib
+import json
 import math
-from dataclasses import dataclass, field
+import os
+import random
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 
-__all__ = ["EXERCISES", "ANSWERS", "VARIANTS", "variant_index", "variant", "reference", "Checker"]
+__all__ = ["EXERCISES", "ANSWERS", "N_VARIANTS", "variant_index", "variant", "flight_condition", "Checker",
+           "CheckFailure", "HomeworkError", "cell_key", "entry_hash", "sample_columns"]
 
 EXERCISES = tuple(f"ex16-{k}" for k in range(1, 9))
+N_VARIANTS = 40  # variants 1..40 go to students; 0 is the source's data (the worked answers)
+ITERATIONS = 400  # PBKDF2 rounds per hash (about 0.2 ms): the cost of trying one candidate value
 
-# Variant 0 of each exercise is the source's. Keys are the parameters a notebook reads.
-VARIANTS: dict[str, list[dict]] = {
-    "ex16-1": [dict(condition="2", static_margin=0.22, sigma=0.05, omega=0.30),
-               dict(condition="2", static_margin=0.15, sigma=0.02, omega=0.25),
-               dict(condition="2", static_margin=0.30, sigma=0.08, omega=0.40),
-               dict(condition="2", static_margin=0.10, sigma=0.03, omega=0.20)],
-    "ex16-2": [dict(condition="5"), dict(condition="9"), dict(condition="10"), dict(condition="7")],
-    "ex16-3": [dict(condition="2", amplitude_deg=8.0, duration=1.0),
-               dict(condition="2", amplitude_deg=6.0, duration=1.5),
-               dict(condition="5", amplitude_deg=4.0, duration=1.0),
-               dict(condition="2", amplitude_deg=10.0, duration=0.5)],
-    "ex16-4": [dict(aircraft="navion", condition="1", cm_alpha_factor=1.0),
-               dict(aircraft="navion", condition="1", cm_alpha_factor=0.8),
-               dict(aircraft="navion", condition="1", cm_alpha_factor=1.25),
-               dict(aircraft="navion", condition="1", cm_alpha_factor=0.9)],
-    "ex16-5": [dict(condition="2", amplitude_deg=5.0), dict(condition="2", amplitude_deg=3.0),
-               dict(condition="2", amplitude_deg=4.0), dict(condition="2", amplitude_deg=6.0)],
-    "ex16-6": [dict(condition="2"), dict(condition="5"), dict(condition="9"), dict(condition="10")],
-    "ex16-7": [dict(condition="2"), dict(condition="5"), dict(condition="9"), dict(condition="10")],
-    "ex16-8": [dict(condition="2", aileron_deg=1.0, aileron_s=2.0, rudder_deg=1.0),
-               dict(condition="2", aileron_deg=2.0, aileron_s=1.0, rudder_deg=0.5),
-               dict(condition="2", aileron_deg=1.5, aileron_s=3.0, rudder_deg=2.0),
-               dict(condition="2", aileron_deg=0.5, aileron_s=2.0, rudder_deg=1.5)],
+
+class HomeworkError(ValueError):
+    """A bad student id, exercise or answer name."""
+
+
+# --- variants -----------------------------------------------------------------------------
+
+# Variant 0 of each exercise is the source's (its answers are printed in chapters/16-exercises).
+SOURCE = {
+    "ex16-1": dict(aircraft="b747", condition="2", weight=1.0, static_margin=0.22),
+    "ex16-2": dict(aircraft="b747", condition="5", weight=1.0),
+    "ex16-3": dict(aircraft="b747", condition="2", weight=1.0, amplitude_deg=8.0, duration=1.0),
+    "ex16-4": dict(aircraft="navion", condition="1", weight=1.0, cm_alpha_factor=1.0),
+    "ex16-5": dict(aircraft="b747", condition="2", weight=1.0, amplitude_deg=5.0),
+    "ex16-6": dict(aircraft="b747", condition="2", weight=1.0, static_margin=None),
+    "ex16-7": dict(aircraft="b747", condition="2", weight=1.0),
+    "ex16-8": dict(aircraft="b747", condition="2", weight=1.0, aileron_deg=1.0, aileron_s=2.0, rudder_deg=1.0),
 }
+
+# The B747 conditions whose phugoid is a complex pair (condition 7's is two real roots).
+_OSC = ("2", "5", "9", "10")
+
+
+def _draw(exercise: str, k: int) -> dict:
+    """Variant k >= 1 of an exercise, drawn from a generator seeded by (exercise, k).
+    ``weight`` scales mass and inertias; the aircraft then flies the same lift coefficient
+    at U0 * sqrt(weight) (same altitude, so the same density), the coefficients kept."""
+    rng = random.Random(f"smallpert-homework:{exercise}:{k}")
+    u = lambda a, b, nd=3: round(rng.uniform(a, b), nd)  # noqa: E731
+    v = dict(SOURCE[exercise])
+    w = u(0.85, 1.10)
+    v["weight"] = w if abs(w - 1.0) >= 0.02 else round(w + (0.04 if w >= 1.0 else -0.04), 3)  # never the book's
+    if exercise == "ex16-1":
+        v.update(condition=_OSC[(k - 1) % 4], static_margin=u(0.12, 0.30))
+    elif exercise == "ex16-2":
+        v.update(condition=("2", "5", "7", "9", "10")[(k - 1) % 5])
+    elif exercise == "ex16-3":
+        v.update(condition=_OSC[(k - 1) % 4], amplitude_deg=u(3.0, 10.0, 1), duration=u(0.5, 2.0, 2))
+    elif exercise == "ex16-4":
+        v.update(cm_alpha_factor=u(0.6, 1.4))
+    elif exercise == "ex16-5":
+        v.update(amplitude_deg=u(2.0, 7.0, 2))
+    elif exercise == "ex16-6":
+        v.update(condition=_OSC[(k - 1) % 4], static_margin=u(0.10, 0.30))
+    elif exercise == "ex16-7":
+        sp = u(0.92, 1.08)
+        v.update(condition=_OSC[(k - 1) % 4], speed=sp if abs(sp - 1.0) >= 0.02 else round(sp + 0.04, 3))
+    elif exercise == "ex16-8":
+        v.update(aileron_deg=u(0.5, 3.0, 2), aileron_s=u(0.5, 3.0, 2), rudder_deg=u(0.5, 2.5, 2))
+    return v
+
+
+def variant_index(exercise: str, student_id: str) -> int:
+    """The documented rule: 1 + (first 8 hex digits of sha256("<exercise>:<id, stripped,
+    lower case>") mod N_VARIANTS). An empty id or ``"default"`` is refused."""
+    if exercise not in EXERCISES:
+        raise HomeworkError(f"unknown exercise {exercise!r}; known: {', '.join(EXERCISES)}")
+    sid = str(student_id).strip().lower()
+    if sid in ("", "default"):
+        raise HomeworkError("no student id: put your student id between the quotes of STUDENT_ID in the "
+                            "first cell and run the notebook again")
+    h = int(hashlib.sha256(f"{exercise}:{sid}".encode()).hexdigest()[:8], 16)
+    return 1 + h % N_VARIANTS
+
+
+def variant(exercise: str, student_id: str = "", *, index: int | None = None) -> dict:
+    """The parameters of the student's variant (``index`` says which; ``index=0`` is the
+    source's, for the worked answers)."""
+    k = variant_index(exercise, student_id) if index is None else int(index)
+    if not 0 <= k <= N_VARIANTS:
+        raise HomeworkError(f"variant index {k} out of 0..{N_VARIANTS}")
+    return dict(SOURCE[exercise] if k == 0 else _draw(exercise, k), index=k)
+
+
+def flight_condition(v: dict):
+    """The flight condition of a variant: the data file's condition, its static margin
+    (``with_static_margin``, when the variant sets one and the file gives one) and its
+    weight: mass and inertias times ``weight``. The speed is times ``speed`` (default
+    sqrt(weight): level flight at the same C_L), Mach with it; the lift coefficient becomes
+    C_L * weight / speed^2 (level flight), every other coefficient is kept."""
+    from .data import load_aircraft
+
+    fc = load_aircraft(v["aircraft"]).condition(v["condition"])
+    if v.get("static_margin") is not None and fc.static_margin is not None:
+        fc = fc.with_static_margin(v["static_margin"])
+    f = float(v.get("weight", 1.0))
+    s = float(v.get("speed", math.sqrt(f)))
+    if (f, s) != (1.0, 1.0):
+        inertia = {k: getattr(fc, k) * f for k in ("Iyy", "Ixx", "Izz", "Ixz") if getattr(fc, k) is not None}
+        fc = fc.with_values(m=fc.m * f, U0=fc.U0 * s, mach=fc.mach * s, **inertia)
+        if abs(f / s**2 - 1.0) > 1e-12:
+            fc = fc.with_coefficients(CL=fc.coefficient("CL") * f / s**2)
+    if "cm_alpha_factor" in v and v["cm_alpha_factor"] != 1.0:
+        fc = fc.with_coefficients(CM_alpha=fc.coefficient("CM_alpha") * v["cm_alpha_factor"])
+    return fc
+
 
 # The time grids the exercises prescribe (the answers' arrays are sampled on them).
 T_SP = np.linspace(0.0, 10.0, 201)
@@ -57,290 +143,274 @@ T_LAT = np.round(np.arange(0.0, 60.0 + 1e-9, 0.1), 1)
 T_RELEASE = 5.0
 
 
-def variant_index(exercise: str, student_id: str) -> int:
-    """The documented rule: variant 0 for an empty id or ``"default"``; otherwise
-    1 + (first 8 hex digits of sha256("<exercise>:<id, stripped, lower case>") mod (n - 1)),
-    so every student gets one of the non-default variants, reproducibly."""
-    if exercise not in VARIANTS:
-        raise KeyError(f"unknown exercise {exercise!r}; known: {', '.join(EXERCISES)}")
-    sid = str(student_id).strip().lower()
-    if sid in ("", "default"):
-        return 0
-    n = len(VARIANTS[exercise])
-    h = int(hashlib.sha256(f"{exercise}:{sid}".encode()).hexdigest()[:8], 16)
-    return 1 + h % (n - 1)
+def sample_columns(n: int, k: int = 24) -> np.ndarray:
+    """The columns of a long time history that are checked: k of n, evenly spread, none
+    on a grid's first point (an offset of a third of a step keeps clear of the ramps)."""
+    return np.unique(np.round(np.linspace(n / (3 * k), n - 1, k)).astype(int))
 
 
-def variant(exercise: str, student_id: str = "") -> dict:
-    """The parameters of the student's variant (a copy; ``index`` says which one)."""
-    k = variant_index(exercise, student_id)
-    return dict(VARIANTS[exercise][k], index=k)
+# --- the answers ----------------------------------------------------------------------------
 
+_LON = ("u", "w", "q", "theta")
+_LD = ("r", "beta", "p", "phi")
+# What each entry of A_LON (16.147b) is made of, in words (Gamma0 = 0).
+_A_LON_WORDS = {
+    "u": ("X_u", "X_w", "zero", "the -g cos Gamma0 term"),
+    "w": ("the Z_u terms", "the Z_w terms", "the (Z_q + U0) terms", "the g sin Gamma0 term (zero)"),
+    "q": ("the M_u terms", "the M_w terms", "the M_q terms", "the M_theta term (zero)"),
+    "theta": ("zero", "zero", "the 1 of theta' = q", "zero"),
+}
+_A_LD_WORDS = {
+    "r": ("N_r'", "N_beta'", "N_p'", "zero"),
+    "beta": ("the Y_r/U0 - 1 term", "Y_beta/U0", "Y_p/U0", "g cos Theta0 / U0"),
+    "p": ("L_r'", "L_beta'", "L_p'", "zero"),
+    "phi": ("zero", "zero", "the 1 of phi' = p", "zero"),
+}
+_B_LD_WORDS = {"r": ("N_da'", "N_dr'"), "beta": ("Y_da/U0", "Y_dr/U0"), "p": ("L_da'", "L_dr'"),
+               "phi": ("zero", "zero")}
 
-# --- references ---------------------------------------------------------------------------
-
-def _b747(cid):
-    from .data import load_aircraft
-
-    return load_aircraft("b747").condition(cid)
-
-
-def _lon(fc):
-    from .analysis import longitudinal_analysis
-    from .modes import modes_by_name
-
-    d, A, B, modes = longitudinal_analysis(fc)
-    return d, A, B, modes_by_name(modes)
-
-
-def _char(lam):
-    from .modes import characteristics
-
-    return characteristics((complex(lam), complex(lam).conjugate()))
-
-
-def _left_chi(A, lam, T):
-    """Left eigenvector of A for lam (row of V^-1), put through the same scaling."""
-    w, V = np.linalg.eig(A)
-    k = int(np.argmin(np.abs(w - lam)))
-    y = np.linalg.inv(V)[k]
-    v = T @ y
-    return v / v[-1]
-
-
-def _ref_1(v):
-    from .models import scaling_matrix_lon
-    from .modes import normalized_eigenvector
-
-    fc = _b747(v["condition"]).with_static_margin(v["static_margin"])
-    d, A, B, mb = _lon(fc)
-    T = scaling_matrix_lon(fc.U0, fc.cbar)
-    r = dict(A_lon=A)
-    wrong = {}
-    for s, name in (("sp", "short_period"), ("ph", "phugoid")):
-        m = mb[name]
-        r.update({f"zeta_{s}": m.zeta, f"omega_n_{s}": m.omega_n, f"T_{s}": m.period, f"t_half_{s}": m.t_half})
-        chi = normalized_eigenvector(m.eigenvector, T)
-        r[f"chi_{s}"] = chi
-        r[f"phase_{s}_deg"] = np.degrees(np.angle(chi))
-        wrong[f"chi_{s}"] = {"left": _left_chi(A, m.eigenvalue, T), "conjugate": chi.conjugate()}
-    for s, o in (("sp", "ph"), ("ph", "sp")):
-        for q in ("zeta", "omega_n", "T", "t_half"):
-            wrong[f"{q}_{s}"] = {"other_mode": r[f"{q}_{o}"]}
-    c = _char(complex(v["sigma"], v["omega"]))
-    r.update(zeta_unstable=c["zeta"], omega_n_unstable=c["omega_n"], t_double_unstable=c["t_double"])
-    wrong["zeta_unstable"] = {"sign_lost": -c["zeta"]}
-    wrong["omega_n_unstable"] = {"sign_lost": -c["omega_n"]}
-    for s in ("sp", "ph"):
-        wrong[f"phase_{s}_deg"] = {"radians": np.angle(r[f"chi_{s}"])}
-    return r, wrong, dict(A=A)
-
-
-def _ref_2(v):
-    fc = _b747(v["condition"])
-    _, A, _, mb = _lon(fc)  # mb: the modes, identified from A's eigenvectors
-    w, V = np.linalg.eig(A)  # the eigenvalues, and the left eigenvectors the self-checks project on
-    r = dict(eigenvalues=w)
-    extra = dict(A=A, w=w, W=np.linalg.inv(V),
-                 sp=np.array([complex(e) for e in mb["short_period"].eigenvalues]),
-                 ph=np.array([complex(e) for e in (mb["phugoid"] if "phugoid" in mb else mb["phugoid_real"]).eigenvalues]))
-    return r, {}, extra
-
-
-def _doublet(v):
-    a, dur = v["amplitude_deg"], v["duration"]
-    return [0, 4.99, 5, 5 + dur, 5.01 + dur, 14.99, 15, 15 + dur, 15.01 + dur, 300], [0, 0, -a, -a, 0, 0, a, a, 0, 0]
-
-
-def _ref_3(v):
-    from . import responses
-    from .models import longitudinal_system
-
-    fc = _b747(v["condition"])
-    d, A, B, mb = _lon(fc)
-    t = T_DOUBLET
-    de = np.radians(responses.piecewise_linear(t, *_doublet(v)))
-    _, x = responses.forced_response(longitudinal_system(d, name="hw_ex16_3"), t, np.vstack([np.zeros_like(t), de]))
-    first = t <= 15.0
-    alpha = np.degrees(x[1] / fc.U0)
-    r = dict(delta_e=de, x=x, peak_alpha_deg=float(alpha[first].max()),
-             peak_q_deg_s=float(np.degrees(x[2][first]).max()), theta_15_deg=float(np.degrees(x[3][t == 15.0][0])))
-    wrong = dict(x={"degrees": x * (180 / math.pi)}, delta_e={"degrees": np.degrees(de)},
-                 peak_alpha_deg={"degrees": r["peak_alpha_deg"] * 180 / math.pi,
-                                 "radians": r["peak_alpha_deg"] * math.pi / 180},
-                 peak_q_deg_s={"degrees": r["peak_q_deg_s"] * 180 / math.pi,
-                               "radians": r["peak_q_deg_s"] * math.pi / 180},
-                 theta_15_deg={"degrees": r["theta_15_deg"] * 180 / math.pi,
-                               "radians": r["theta_15_deg"] * math.pi / 180})
-    return r, wrong, {}
-
-
-def _ref_4(v):
-    from .data import load_aircraft
-
-    fc0 = load_aircraft(v["aircraft"]).condition(v["condition"])
-    fc = fc0.with_coefficients(CM_alpha=fc0.coefficient("CM_alpha") * v["cm_alpha_factor"])
-    d, A, B, mb = _lon(fc)
-    r = dict(A_lon=A)
-    for s, name in (("sp", "short_period"), ("ph", "phugoid")):
-        m = mb[name]
-        r.update({f"zeta_{s}": m.zeta, f"omega_n_{s}": m.omega_n, f"T_{s}": m.period, f"t_half_{s}": m.t_half})
-    wrong = {}
-    for s, o in (("sp", "ph"), ("ph", "sp")):
-        for q in ("zeta", "omega_n", "T", "t_half"):
-            wrong[f"{q}_{s}"] = {"other_mode": r[f"{q}_{o}"]}
-    return r, wrong, {}
-
-
-def _ref_5(v):
-    from . import responses
-    from .nonlinear import LongitudinalModel, to_linear_states
-
-    fc = _b747(v["condition"])
-    amp = math.radians(v["amplitude_deg"])
-    law = ([0.0, 1.0, 1.0, 3.0, 3.0, 5.0, 5.0, 1e4], [0, 0, -amp, -amp, amp, amp, 0, 0])
-    model = LongitudinalModel.from_condition(fc, density="constant")
-    trim = model.trim()
-    t = np.linspace(0.0, 120.0, 601)
-    res = model.simulate(trim, t, elevator=lambda s: float(responses.piecewise_linear(s, *law)),
-                         breakpoints=(1.0, 3.0, T_RELEASE))
-    y0 = to_linear_states(trim, res.at(T_RELEASE))
-    d, A, B, mb = _lon(fc)
-    nl = res.perturbations(trim)
-    r = dict(y_release=y0, dx_release=(res.at(T_RELEASE) - trim.x)[:4], trim_alpha_deg=math.degrees(trim.alpha),
-             trim_delta_e_deg=math.degrees(trim.delta_e), nl_peak_dV=float(np.abs(nl[0]).max()))
-    wrong = dict(dx_release={"degrees": (res.at(T_RELEASE) - trim.x)[:4] * np.array([1, 180 / math.pi, 180 / math.pi,
-                                                                                    180 / math.pi])})
-    return r, wrong, dict(A=A)
-
-
-def _ref_6(v):
-    from . import approximations as approx
-
-    fc = _b747(v["condition"])
-    d, A, B, mb = _lon(fc)
-    a, co = approx.short_period(d), approx.short_period_coarse(d)
-    sp = mb["short_period"]
-    r = dict(zeta_sp=sp.zeta, omega_n_sp=sp.omega_n, zeta_sp_217=a.zeta, omega_n_sp_217=a.omega_n,
-             zeta_sp_218=co.zeta, omega_n_sp_218=co.omega_n)
-    # the misprinted 16.217a (M_w U0 in place of M_wdot U0)
-    wrong = dict(zeta_sp_217={"misprint": -(d.Zw + d.Mq + d.Mw * d.U0) / (2 * a.omega_n)})
-    return r, wrong, {}
-
-
-def _ref_7(v):
-    from . import approximations as approx
-
-    fc = _b747(v["condition"])
-    d, A, B, mb = _lon(fc)
-    ph = mb["phugoid"]
-    p, la = approx.phugoid(d), approx.lanchester(fc)
-    r = dict(zeta_ph=ph.zeta, omega_n_ph=ph.omega_n, zeta_ph_222=p.zeta, omega_n_ph_222=p.omega_n,
-             zeta_lanchester=la.zeta, omega_n_lanchester=la.omega_n)
-    wrong = dict(zeta_ph={"other_mode": mb["short_period"].zeta}, omega_n_ph={"other_mode": mb["short_period"].omega_n})
-    return r, wrong, {}
-
-
-def _ref_8(v):
-    from . import responses
-    from .analysis import lateral_analysis
-    from .models import lateral_system
-    from .modes import modes_by_name
-
-    import control
-
-    fc = _b747(v["condition"])
-    d, A, B, modes = lateral_analysis(fc)
-    ml = modes_by_name(modes)
-    t = T_LAT
-    sys = lateral_system(d, name="hw_ex16_8")
-    u = np.vstack([responses.pulse(t, math.radians(v["aileron_deg"]), 0.0, v["aileron_s"]), np.zeros_like(t)])
-    _, xa = responses.forced_response(sys, t, u)
-    steady = control.dcgain(sys)[:, 1] * math.radians(v["rudder_deg"])
-    dr = ml["dutch_roll"]
-    r = dict(A_ld=A, B_ld=B, lambda_roll=ml["roll"].eigenvalue.real, lambda_spiral=ml["spiral"].eigenvalue.real,
-             zeta_dr=dr.zeta, omega_n_dr=dr.omega_n, T_dr=dr.period, x_aileron=xa,
-             phi_ss_rudder_deg=math.degrees(steady[3]), beta_ss_rudder_deg=math.degrees(steady[1]))
-    wrong = dict(x_aileron={"degrees": xa * 180 / math.pi},
-                 phi_ss_rudder_deg={"radians": steady[3], "degrees": math.degrees(steady[3]) * 180 / math.pi},
-                 beta_ss_rudder_deg={"radians": steady[1], "degrees": math.degrees(steady[1]) * 180 / math.pi},
-                 lambda_roll={"other_mode": ml["spiral"].eigenvalue.real},
-                 lambda_spiral={"other_mode": ml["roll"].eigenvalue.real})
-    return r, wrong, {}
-
-
-_REFERENCES = {"ex16-1": _ref_1, "ex16-2": _ref_2, "ex16-3": _ref_3, "ex16-4": _ref_4, "ex16-5": _ref_5,
-               "ex16-6": _ref_6, "ex16-7": _ref_7, "ex16-8": _ref_8}
-
-
-def reference(exercise: str, student_id: str = ""):
-    """(references, likely wrong answers by mistake, extra data) for the student's variant.
-
-    For instructors and the grader; the exercises forbid calling it."""
-    return _REFERENCES[exercise](variant(exercise, student_id))
-
-
-# --- the checks ---------------------------------------------------------------------------
 
 @dataclass(frozen=True)
 class Answer:
-    """An answer variable: its shape ((), (4,), (4, 4), ...; None = any length), tolerances."""
+    """An answer: its shape (None = any length, entries in any order), tolerances, unit,
+    the classic mistakes its hashes recognise, and for a matrix the names of its rows and
+    the words for its entries."""
 
     shape: tuple | None = ()
     rtol: float = 1e-3
     atol: float = 1e-9
     complex: bool = False
     unit: str = ""
-    note: str = ""
+    mistakes: tuple = ()
+    rows: tuple = ()
+    words: dict | None = None
+    choices: tuple = ()  # a multiple choice: the letters allowed
+    sampled: bool = False  # a long time history: only sample_columns(...) are checked
 
 
-def _a(shape=(), rtol=1e-3, atol=1e-9, unit="", complex=False, note=""):
-    return Answer(shape, rtol, atol, complex, unit, note)
+def _a(shape=(), rtol=1e-3, atol=1e-9, unit="", complex=False, mistakes=(), **kw):
+    return Answer(shape, rtol, atol, complex, unit, tuple(mistakes), **kw)
+
+
+def _mc(*letters):
+    return Answer(shape=(), choices=tuple(letters))
+
+
+_MODES = ("zeta", "omega_n", "T", "t_half")
+_UNITS = {"zeta": "", "omega_n": "1/s", "T": "s", "t_half": "s"}
+_DERIVS = ("Xu", "Xw", "Zu", "Zw", "Zwdot", "Zq", "Mu", "Mw", "Mwdot", "Mq")
+
+
+def _lon_modes(other=True):
+    out = {}
+    for s in ("sp", "ph"):
+        for q in _MODES:
+            out[f"{q}_{s}"] = _a(unit=_UNITS[q], mistakes=("other_mode", "by_magnitude") if other else ())
+    return out
+
+
+def _time_history(n, atol):
+    return _a((4, n), 1e-3, atol, mistakes=("degrees",), sampled=True)
 
 
 ANSWERS: dict[str, dict[str, Answer]] = {
-    "ex16-1": {"A_lon": _a((4, 4), 1e-4, 1e-9), "zeta_sp": _a(), "omega_n_sp": _a(unit="1/s"), "T_sp": _a(unit="s"),
-               "t_half_sp": _a(unit="s"), "zeta_ph": _a(), "omega_n_ph": _a(unit="1/s"), "T_ph": _a(unit="s"),
-               "t_half_ph": _a(unit="s"), "chi_sp": _a((4,), 1e-3, 1e-6, complex=True),
-               "chi_ph": _a((4,), 1e-3, 1e-6, complex=True), "phase_sp_deg": _a((4,), 1e-3, 0.05, "deg"),
-               "phase_ph_deg": _a((4,), 1e-3, 0.05, "deg"), "zeta_unstable": _a(),
-               "omega_n_unstable": _a(unit="1/s"), "t_double_unstable": _a(unit="s")},
-    "ex16-2": {"eigenvalues": _a((4,), 1e-4, 1e-9, complex=True), "x0_sp": _a((4,)), "x0_ph": _a((4,)),
-               "x_sp": _a((4, len(T_SP)), 1e-3, 1e-6), "x_ph": _a((4, len(T_PH)), 1e-3, 1e-6)},
-    "ex16-3": {"delta_e": _a((len(T_DOUBLET),), 1e-6, 1e-9, "rad"), "x": _a((4, len(T_DOUBLET)), 1e-3, 1e-5),
-               "peak_alpha_deg": _a(unit="deg"), "peak_q_deg_s": _a(unit="deg/s"), "theta_15_deg": _a(unit="deg")},
-    "ex16-4": {"A_lon": _a((4, 4), 1e-4, 1e-9), "zeta_sp": _a(), "omega_n_sp": _a(unit="1/s"), "T_sp": _a(unit="s"),
-               "t_half_sp": _a(unit="s"), "zeta_ph": _a(), "omega_n_ph": _a(unit="1/s"), "T_ph": _a(unit="s"),
-               "t_half_ph": _a(unit="s")},
-    "ex16-5": {"trim_alpha_deg": _a(rtol=1e-3, atol=1e-4, unit="deg"),
-               "trim_delta_e_deg": _a(rtol=1e-3, atol=1e-4, unit="deg"),
-               "dx_release": _a((4,), 1e-3, 1e-6), "y_release": _a((4,), 1e-3, 1e-6),
-               "nl_peak_dV": _a(rtol=1e-3, unit="m/s")},
-    "ex16-6": {k: _a(unit="1/s" if k.startswith("omega") else "") for k in
-               ("zeta_sp", "omega_n_sp", "zeta_sp_217", "omega_n_sp_217", "zeta_sp_218", "omega_n_sp_218")},
-    "ex16-7": {k: _a(unit="1/s" if k.startswith("omega") else "") for k in
-               ("zeta_ph", "omega_n_ph", "zeta_ph_222", "omega_n_ph_222", "zeta_lanchester", "omega_n_lanchester")},
-    "ex16-8": {"A_ld": _a((4, 4), 1e-4, 1e-9), "B_ld": _a((4, 2), 1e-4, 1e-9), "lambda_roll": _a(unit="1/s"),
-               "lambda_spiral": _a(unit="1/s"), "zeta_dr": _a(), "omega_n_dr": _a(unit="1/s"), "T_dr": _a(unit="s"),
-               "x_aileron": _a((4, len(T_LAT)), 1e-3, 1e-7), "phi_ss_rudder_deg": _a(unit="deg"),
-               "beta_ss_rudder_deg": _a(unit="deg")},
+    "ex16-1": {**{k: _a(rtol=1e-4, atol=1e-9) for k in _DERIVS},
+               "A_lon": _a((4, 4), 1e-4, 1e-9, rows=_LON, words=_A_LON_WORDS),
+               **_lon_modes(),
+               "chi_sp": _a((4,), 1e-3, 1e-6, complex=True, mistakes=("left", "conjugate")),
+               "chi_ph": _a((4,), 1e-3, 1e-6, complex=True, mistakes=("left", "conjugate")),
+               "phase_sp_deg": _a((4,), 1e-3, 0.05, "deg", mistakes=("radians",)),
+               "phase_ph_deg": _a((4,), 1e-3, 0.05, "deg", mistakes=("radians",)),
+               "zeta_back": _a(mistakes=("sign_lost",)), "omega_n_back": _a(unit="1/s", mistakes=("sign_lost",)),
+               "t_double_back": _a(unit="s"), "mc_cg": _mc("a", "b", "c", "d")},
+    "ex16-2": {"eigenvalues": _a(None, 1e-4, 1e-9, complex=True), "x0_sp": _a((4,)), "x0_ph": _a((4,)),
+               "x_sp": _a((4, len(T_SP)), 1e-3, 1e-6), "x_ph": _a((4, len(T_PH)), 1e-3, 1e-6),
+               "mc_speed": _mc("a", "b", "c", "d")},
+    "ex16-3": {"delta_e": _a((len(T_DOUBLET),), 1e-6, 1e-9, "rad", mistakes=("degrees",), sampled=True),
+               "x": _time_history(len(T_DOUBLET), 1e-5),
+               "peak_alpha_deg": _a(unit="deg", mistakes=("degrees", "radians")),
+               "peak_q_deg_s": _a(unit="deg/s", mistakes=("degrees", "radians")),
+               "theta_15_deg": _a(unit="deg", mistakes=("degrees", "radians")),
+               "mc_doublet": _mc("a", "b", "c", "d")},
+    "ex16-4": {"A_lon": _a((4, 4), 1e-4, 1e-9, rows=_LON, words=_A_LON_WORDS), **_lon_modes(),
+               "mc_margin": _mc("a", "b", "c", "d")},
+    "ex16-5": {"dx_release": _a((4,), 1e-3, 1e-6, mistakes=("degrees",)), "y_release": _a((4,), 1e-3, 1e-6),
+               "nl_peak_dV": _a(rtol=1e-3, unit="m/s"), "lin_peak_dV": _a(rtol=1e-3, unit="m/s"),
+               "max_gap_dV": _a(rtol=2e-3, atol=1e-4, unit="m/s"), "mc_linear": _mc("a", "b", "c", "d")},
+    "ex16-6": {**{k: _a(unit="1/s" if k.startswith("omega") else "",
+                        mistakes=("misprint",) if k == "zeta_sp_217" else ())
+                  for k in ("zeta_sp", "omega_n_sp", "zeta_sp_217", "omega_n_sp_217", "zeta_sp_218",
+                            "omega_n_sp_218")}, "mc_speed": _mc("a", "b", "c", "d")},
+    "ex16-7": {**{k: _a(unit="1/s" if k.startswith("omega") else "",
+                        mistakes=("other_mode",) if k in ("zeta_ph", "omega_n_ph") else ())
+                  for k in ("zeta_ph", "omega_n_ph", "zeta_ph_222", "omega_n_ph_222", "zeta_lanchester",
+                            "omega_n_lanchester")}, "mc_energy": _mc("a", "b", "c", "d")},
+    "ex16-8": {"A_ld": _a((4, 4), 1e-4, 1e-9, rows=_LD, words=_A_LD_WORDS),
+               "B_ld": _a((4, 2), 1e-4, 1e-9, rows=_LD, words=_B_LD_WORDS),
+               "lambda_roll": _a(unit="1/s", mistakes=("other_mode",)),
+               "lambda_spiral": _a(unit="1/s", mistakes=("other_mode",)),
+               "zeta_dr": _a(), "omega_n_dr": _a(unit="1/s"), "T_dr": _a(unit="s"),
+               "x_aileron": _time_history(len(T_LAT), 1e-7),
+               "phi_ss_rudder_deg": _a(unit="deg", mistakes=("radians", "degrees")),
+               "beta_ss_rudder_deg": _a(unit="deg", mistakes=("radians", "degrees")),
+               "mc_spiral": _mc("a", "b", "c", "d")},
 }
 
 HINTS = {
-    "other_mode": "this is the value of the other mode: were the modes picked by the position in which "
-                  "numpy/LAPACK returns the eigenvalues? That order is arbitrary; identify each mode by its "
-                  "frequency or eigenvector (the short period is the fast, incidence-dominated pair).",
-    "sign_lost": "the sign is lost: zeta = sqrt(1/(1+(omega/sigma)^2)) (the source's listing) is |sigma|/|lambda|; "
-                 "for sigma > 0 zeta = -sigma/|lambda| is negative and omega_n = |lambda| stays positive.",
-    "left": "this is the left eigenvector (a row of inv(V)); the phasors and modal responses use the right "
-            "eigenvector, the column of V returned by numpy.linalg.eig.",
-    "conjugate": "this is the eigenvector of the conjugate eigenvalue sigma - j omega; take the one with "
-                 "positive imaginary part.",
-    "degrees": "too large by 180/pi: a value in degrees was used where radians belong "
-               "(numpy, control and the model work in radians; convert with numpy.radians).",
-    "radians": "too small by 180/pi: the value is in radians where degrees were asked (numpy.degrees).",
-    "misprint": "this is the misprinted 16.217a (M_w U0 in place of M_wdot U0); the trace of 16.215 needs M_wdot U0.",
+    "other_mode": "this is the value of the other mode. Identify each mode by its eigenvector (which "
+                  "states move, how much, in what phase), not by the position numpy returns it in.",
+    "by_magnitude": "this is what picking the modes by the size of |lambda| gives for your variant, "
+                    "where the two are close: look at the eigenvectors instead (see the hint on picking "
+                    "the modes).",
+    "sign_lost": "the sign is lost: a growing motion has sigma > 0, so zeta = -sigma/|lambda| is negative, "
+                 "while omega_n = |lambda| stays positive.",
+    "left": "this is the left eigenvector (a row of inv(V)); phasors use the right eigenvector, a column "
+            "of V from numpy.linalg.eig.",
+    "conjugate": "this belongs to the conjugate eigenvalue; take the one with positive imaginary part.",
+    "degrees": "too large by 180/pi: a value in degrees was used where radians belong (numpy, control "
+               "and the model work in radians).",
+    "radians": "too small by 180/pi: the value is in radians where degrees were asked.",
+    "misprint": "this is the formula as printed in 16.217a; compare its damping term with the trace of "
+                "the 2x2 matrix 16.215.",
 }
+
+
+# --- the multiple choices (conceptual questions, graded automatically) ----------------------
+# The options in a fixed order; each variant shows them shuffled (option_order), so the right
+# letter changes from variant to variant. Which option is right is not recorded here.
+MC = {
+    "mc_cg": ("Moving the centre of gravity aft (a smaller static margin): what happens to the short period, "
+              "and why?",
+              ("its damping ratio changes sign at once, because M_q changes sign with the static margin",
+               "nothing: the eigenvalues depend on the mass and the inertia only",
+               "its frequency falls, because omega_n^2 is close to -M_w U0 and M_w is proportional to the "
+               "static margin, while the damping terms (Z_w, M_q, M_wdot) stay nearly the same",
+               "its period halves, because the phugoid takes over the incidence")),
+    "mc_speed": ("Why does the short period barely change the speed?",
+                 ("because the thrust law holds the speed constant",
+                  "because it is far faster than drag and gravity can change the speed: the u component of "
+                  "its eigenvector is small beside the w and q components",
+                  "because u is not a state of the longitudinal model",
+                  "because the phugoid takes every speed change, by the definition of an eigenvector")),
+    "mc_doublet": ("Why does a doublet excite the short period much more than the phugoid?",
+                   ("because the phugoid is unstable and hides the response",
+                    "because the elevator acts on the pitching moment only, which the phugoid does not feel",
+                    "because a doublet is too short to move the aircraft at all",
+                    "because its two opposite halves cancel at low frequency: it carries little energy at "
+                    "the phugoid's frequency and much at the short period's")),
+    "mc_margin": ("A larger |C_M_alpha| (the CG further forward): what happens to the short period?",
+                  ("omega_n rises (omega_n^2 is close to -M_w U0) and zeta falls, since 2 zeta omega_n "
+                   "(Z_w + M_q + M_wdot U0) does not change",
+                   "omega_n falls and zeta rises",
+                   "only the phugoid changes",
+                   "it becomes two real roots")),
+    "mc_linear": ("Why does the gap between the nonlinear and the linear responses grow faster than the "
+                  "amplitude of the manoeuvre?",
+                  ("because the integrator's error grows with the amplitude",
+                   "because the linear model has no gravity term",
+                   "because the terms the linearization drops are of second order in the perturbations: "
+                   "they grow like the square of the amplitude, the response like the amplitude",
+                   "because the density changes with altitude in the linear model")),
+    "mc_energy": ("What does Lanchester's phugoid assume?",
+                  ("constant speed and a varying incidence",
+                   "constant total energy and constant incidence: speed is traded for height with no drag",
+                   "constant altitude and a varying thrust",
+                   "zero lift during the oscillation")),
+    "mc_spiral": ("Why is the roll mode a single real root?",
+                  ("because the rolling moment due to roll rate (L_p) opposes p while nothing restores phi: "
+                   "p obeys a first-order lag",
+                   "because the Dutch roll takes every oscillation of the lateral motion",
+                   "because the ailerons are held fixed",
+                   "because the spiral and the roll roots are always complex conjugates")),
+}
+MC["mc_speed_6"] = ("The two-state approximation 16.217 drops u. Why is that a fair approximation of the short "
+                    "period?",
+                    ("because u is zero in every flight condition",
+                     "because the thrust is constant",
+                     "because the phugoid is unstable",
+                     "because the speed hardly changes during the short period (the u component of its "
+                     "eigenvector is small), so the u terms contribute little to its roots"))
+
+
+def mc_text(exercise: str, name: str):
+    return MC["mc_speed_6" if (exercise, name) == ("ex16-6", "mc_speed") else name]
+
+
+def option_order(exercise: str, k: int, name: str) -> list[int]:
+    """The order in which variant k shows the options of ``name`` (a seeded shuffle)."""
+    order = list(range(len(mc_text(exercise, name)[1])))
+    random.Random(f"smallpert-homework-mc:{exercise}:{k}:{name}").shuffle(order)
+    return order
+
+
+# --- the hashes -----------------------------------------------------------------------------
+
+def cell_key(x: float, rtol: float, atol: float) -> str:
+    """The tolerance cell a real number falls in: cells of width ``atol`` near zero
+    (|x| < atol/rtol), of relative width ``rtol`` (logarithmic) beyond."""
+    x = float(x)
+    if abs(x) < atol / rtol:
+        return f"l{round(x / atol)}"
+    return f"{'+' if x > 0 else '-'}{round(math.log(abs(x)) / math.log1p(rtol))}"
+
+
+def entry_hash(salt: str, label: str, key: str, iterations: int = ITERATIONS) -> str:
+    """The salted, stretched hash of one entry's cell (``label`` names answer, entry and
+    kind: ``"A_lon[2,1]|ok"``)."""
+    return hashlib.pbkdf2_hmac("sha256", f"{label}|{key}".encode(), salt.encode(), iterations)[:8].hex()
+
+
+def entries(name: str, spec: Answer, arr: np.ndarray):
+    """(entry label, real value, rtol, atol) for every checked entry of an answer: complex
+    entries as modulus and phase (radians, absolute tolerance rtol), long time histories
+    at :func:`sample_columns`, unordered answers (shape None) with the label ``*``."""
+    out = []
+    if spec.shape is None:
+        items = [("*", z) for z in arr.ravel()]
+    elif arr.ndim == 2 and spec.sampled:
+        items = [(f"{i},{j}", arr[i, j]) for i in range(arr.shape[0]) for j in sample_columns(arr.shape[1])]
+    elif arr.ndim == 1 and spec.sampled:
+        items = [(f"{j}", arr[j]) for j in sample_columns(arr.shape[0])]
+    else:
+        items = [(",".join(map(str, ix)), arr[ix]) for ix in np.ndindex(arr.shape)] if arr.ndim else [("", arr[()])]
+    for ix, z in items:
+        lab = f"{name}[{ix}]"
+        if spec.complex:
+            z = complex(z)
+            out.append((lab + ".abs", abs(z), spec.rtol, spec.atol))
+            out.append((lab + ".arg", math.atan2(z.imag, z.real), 1.0, spec.rtol))
+        else:
+            out.append((lab, float(np.real(z)), spec.rtol, spec.atol))
+    return out
+
+
+def checks_dir() -> Path:
+    env = os.environ.get("SMALLPERT_HOMEWORK_CHECKS")
+    if env:
+        return Path(env)
+    from .paths import project_root
+
+    return project_root() / "book" / "homework" / "checks"
+
+
+@lru_cache(maxsize=8)
+def _table_file(exercise: str, mtime: float):
+    path = checks_dir() / f"{exercise}.json"
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        raise HomeworkError(f"the self-check data {path} is missing or unreadable ({type(exc).__name__}); "
+                            "run `make homework`") from None
+
+
+# --- the checks -----------------------------------------------------------------------------
+
+class CheckFailure(AssertionError):
+    """A self-check that failed: its message says what is wrong. In IPython it shows as
+    the message alone, in red, without a traceback."""
+
+    def _render_traceback_(self):
+        return [f"\x1b[31m{line}\x1b[0m" for line in str(self).splitlines()]
 
 
 def _fmt(x):
@@ -351,101 +421,263 @@ def _fmt(x):
         return np.array2string(x, separator=", ")
 
 
-class CheckFailure(AssertionError):
-    """A self-check that failed; its message says what is wrong."""
-
-
-@dataclass
 class Checker:
-    """Compares answers with the references of one exercise for one student's variant.
+    """The self-checks of one exercise for one student's variant.
 
-    ``check("zeta_sp", zeta_sp)`` raises :class:`CheckFailure` with a message, or returns a
-    one-line confirmation. ``check.points`` is not used: the notebook's test cells carry them.
+    ``check("zeta_sp", zeta_sp)`` returns a confirmation or raises :class:`CheckFailure`;
+    ``check.answers(zeta_sp=..., omega_n_sp=...)`` judges several and reports every failing
+    one together. ``check.only("A_lon[q]")`` (the grader's partial credit) limits the next
+    checks to one answer or one row. The checker holds its variant's parameters, salt and
+    hashes, never a reference value.
     """
 
-    exercise: str
-    student_id: str = ""
-    _cache: tuple = field(default=None, repr=False)
+    __slots__ = ("exercise", "student_id", "_index", "_salt", "_hashes", "_only")
+
+    def __init__(self, exercise: str, student_id: str):
+        if exercise not in EXERCISES:
+            raise HomeworkError(f"unknown exercise {exercise!r}; known: {', '.join(EXERCISES)}")
+        self.exercise, self.student_id = exercise, str(student_id)
+        self._index = variant_index(exercise, student_id)
+        path = checks_dir() / f"{exercise}.json"
+        table = _table_file(exercise, path.stat().st_mtime if path.exists() else 0.0)
+        row = table["variants"][str(self._index)]
+        self._salt = row["salt"]
+        self._hashes = frozenset(row["hashes"].split())
+        self._only = None
+
+    def __repr__(self):
+        return f"Checker({self.exercise!r}, {self.student_id!r})"
 
     @property
     def variant(self) -> dict:
         return variant(self.exercise, self.student_id)
 
-    def _refs(self):
-        if self._cache is None:
-            self._cache = reference(self.exercise, self.student_id)
-        return self._cache
+    def choices(self, name: str) -> str:
+        """The question and options of a multiple choice, lettered as your variant shows them."""
+        q, options = mc_text(self.exercise, name)
+        order = option_order(self.exercise, self._index, name)
+        return "\n".join([q] + [f"  ({'abcd'[i]}) {options[j]}" for i, j in enumerate(order)])
+
+    def letter(self, name: str, text: str) -> str:
+        """The letter your variant shows for the option that starts with ``text``."""
+        q, options = mc_text(self.exercise, name)
+        order = option_order(self.exercise, self._index, name)
+        hits = [i for i, j in enumerate(order) if options[j].startswith(text)]
+        if len(hits) != 1:
+            raise HomeworkError(f"{name}: no single option starts with {text!r}")
+        return "abcd"[hits[0]]
+
+    def modes_of(self, A_lon) -> dict:
+        """The mode characteristics your own A_lon implies (for the chained checks)."""
+        if A_lon is Ellipsis or A_lon is None:
+            return {}
+        fc = flight_condition(self.variant)
+        return modes_of_matrix(A_lon, fc.U0, fc.cbar)
+
+    def only(self, part: str | None) -> None:
+        """Judge only ``part`` ("zeta_sp", or a row "A_lon[q]") from now on; None: all."""
+        self._only = part
+
+    def _judged(self, name: str) -> bool:
+        return self._only is None or self._only == name or self._only.startswith(name + "[")
+
+    # -- one answer
 
     def _value(self, name, value):
+        if name not in ANSWERS[self.exercise]:
+            raise HomeworkError(f"{self.exercise} has no answer {name!r}")
         spec = ANSWERS[self.exercise][name]
         if value is Ellipsis or value is None:
             raise CheckFailure(f"{name}: not answered yet (it is still `...`).")
+        if spec.choices:
+            letter = str(value).strip().lower()
+            if letter not in spec.choices:
+                raise CheckFailure(f"{name}: answer one of the letters {', '.join(spec.choices)}.")
+            return spec, letter
         try:
             arr = np.asarray(value, dtype=complex if spec.complex else float)
         except (TypeError, ValueError):
             try:
                 np.asarray(value, dtype=complex)
             except (TypeError, ValueError):
-                raise CheckFailure(f"{name}: expected a number or an array of numbers, found {type(value).__name__}.") from None
+                raise CheckFailure(f"{name}: expected a number or an array of numbers, "
+                                   f"found {type(value).__name__}.") from None
             raise CheckFailure(f"{name}: expected a real value, found a complex one ({_fmt(value)}); "
                                "take .real or abs() as the statement asks.") from None
         if spec.shape is not None and arr.shape != spec.shape:
             raise CheckFailure(f"{name}: expected shape {spec.shape}, found {arr.shape}.")
+        if spec.shape is None and arr.ndim != 1:
+            raise CheckFailure(f"{name}: expected a one-dimensional array, found shape {arr.shape}.")
         if not np.all(np.isfinite(arr)):
             raise CheckFailure(f"{name}: contains NaN or inf.")
         return spec, arr
 
-    def __call__(self, name: str, value, *, reference=None) -> str:
-        if name not in ANSWERS[self.exercise]:
-            raise KeyError(f"{self.exercise} has no answer {name!r}")
-        spec, arr = self._value(name, value)
-        refs, wrong, _ = self._refs()
-        ref = np.asarray(refs[name] if reference is None else reference)
-        unit = f" {spec.unit}" if spec.unit else ""
-        tol = f"relative tolerance {spec.rtol:g}" + (f" (absolute {spec.atol:g}{unit})" if spec.atol > 1e-9 else "")
-        if np.allclose(arr, ref, rtol=spec.rtol, atol=spec.atol):
-            return f"{name}: ok (within {tol})"
-        for key, alt in wrong.get(name, {}).items():
-            if np.allclose(arr, np.asarray(alt), rtol=spec.rtol, atol=spec.atol):
-                raise CheckFailure(f"{name}: found {_fmt(arr)}{unit}, which is not within {tol} of the right "
-                                   f"value. Hint: {HINTS[key]}")
-        raise CheckFailure(f"{name}: found {_fmt(arr)}{unit}, which is not within {tol} of the right value."
-                           + (f" {spec.note}" if spec.note else ""))
+    def _hit(self, label, key, kind="ok"):
+        return entry_hash(self._salt, f"{label}|{kind}", key) in self._hashes
 
-    # checks of relations rather than values (the deliverables behind the figures)
+    def _wrong_entries(self, name, spec, arr, kind="ok"):
+        bad = []
+        for lab, x, rtol, atol in entries(name, spec, arr):
+            if lab.endswith(".arg") and self._hit(lab, "any", kind):
+                continue
+            if not self._hit(lab, cell_key(x, rtol, atol), kind):
+                bad.append(lab)
+        return bad
+
+    def _tolerance(self, spec):
+        unit = f" {spec.unit}" if spec.unit else ""
+        return f"relative tolerance {spec.rtol:g}" + (f" (absolute {spec.atol:g}{unit})" if spec.atol > 1e-9 else "")
+
+    def __call__(self, name: str, value) -> str:
+        spec, arr = self._value(name, value)
+        if spec.choices:
+            if self._hit(f"{name}[]", arr):
+                return f"{name}: right"
+            raise CheckFailure(f"{name}: not the right choice; read the question again and the section it cites.")
+        rows = None
+        if spec.rows and self._only and self._only.startswith(name + "["):
+            rows = [self._only[len(name) + 1:-1]]
+        bad = self._wrong_entries(name, spec, arr)
+        if rows is not None:
+            i = spec.rows.index(rows[0])
+            bad = [b for b in bad if b.startswith(f"{name}[{i},")]
+        tol = self._tolerance(spec)
+        if not bad:
+            what = f"{name} row {rows[0]}" if rows else name
+            return f"{what}: ok (within {tol})"
+        for kind in spec.mistakes:
+            if not self._wrong_entries(name, spec, arr, kind):
+                raise CheckFailure(f"{name}: not within {tol} of the right value. Hint: {HINTS[kind]}")
+        if spec.rows:
+            raise CheckFailure(f"{name}: " + self._describe_rows(name, spec, bad))
+        found = f"found {_fmt(arr)}{' ' + spec.unit if spec.unit else ''}, which is" if arr.size <= 16 else ""
+        where = ""
+        if arr.ndim >= 1 and arr.size > 1 and len(bad) < len(entries(name, spec, arr)):
+            where = f" ({len({b.split('.')[0] for b in bad})} of the entries checked are off)"
+        raise CheckFailure(f"{name}: {found or 'it is'} not within {tol} of the right value{where}.")
+
+    @staticmethod
+    def _describe_rows(name, spec, bad):
+        by_row = {}
+        for lab in bad:
+            i, j = map(int, lab[len(name) + 1:].split("]")[0].split(","))
+            by_row.setdefault(i, []).append(j)
+        parts = []
+        for i in sorted(by_row):
+            r = spec.rows[i]
+            terms = [spec.words[r][j] for j in sorted(by_row[i])]
+            parts.append(f"row {r}: {', '.join(terms)}")
+        noun = "row is" if len(by_row) == 1 else "rows are"
+        return (f"{len(by_row)} {noun} not within relative tolerance {spec.rtol:g}: " + "; ".join(parts)
+                + ". Check the derivatives that enter them and the factors 1/(1 - Z_wdot) where they belong.")
+
+    # -- several at once
+
+    def answers(self, _derived: dict | None = None, **values) -> str:
+        """Judge every answer given; one report. ``_derived`` maps an answer name to the value
+        that the student's own earlier answer implies (for example the modes of their own
+        A_lon): a wrong answer that agrees with it is named as a consequence, not a new error."""
+        ok, failed = [], []
+        for name, value in values.items():
+            if not self._judged(name):
+                continue
+            try:
+                ok.append(self(name, value))
+            except CheckFailure as exc:
+                msg = str(exc)
+                d = (_derived or {}).get(name)
+                if d is not None and value is not Ellipsis and _close(value, d, ANSWERS[self.exercise][name]):
+                    msg += (" It does follow from your own earlier answer, which is not right yet: "
+                            "fix that one and this one follows.")
+                failed.append(msg)
+        if failed:
+            raise CheckFailure("\n".join(failed + ok))
+        return "\n".join(ok)
+
+    # -- relations (ex16-2): checked with the state matrix the statement gives
+
+    def _given_A(self):
+        from .derivatives import longitudinal_derivatives
+        from .models import longitudinal_matrices
+
+        return longitudinal_matrices(longitudinal_derivatives(flight_condition(self.variant)))[0]
 
     def modal_start(self, name: str, x0, mode: str) -> str:
-        """ex16-2: x0 lies in the real eigenspace of ``mode`` ("sp" or "ph") and nowhere else."""
+        """ex16-2: x0 lies in the real eigenspace of ``mode`` ("sp" or "ph") and nowhere else,
+        the modes identified by their eigenvectors (smallpert.modes), as the book does."""
+        if not self._judged(name):
+            return ""
         _, arr = self._value(name, x0)
-        _, _, extra = self._refs()
-        own = np.isin(np.round(extra["w"], 10), np.round(extra[mode], 10))
-        proj = extra["W"] @ arr
-        if np.abs(proj[own]).max() == 0:
-            raise CheckFailure(f"{name}: found {_fmt(arr)}, which does not excite the mode at all.")
-        share = float(np.abs(proj[~own]).max() / np.abs(proj[own]).max())
-        if share > 1e-6:
-            other = "sp" if mode == "ph" else "ph"
-            own_o = np.isin(np.round(extra["w"], 10), np.round(extra[other], 10))
-            hint = ""
-            if np.abs(proj[~own_o]).max() <= 1e-6 * np.abs(proj[own_o]).max():
-                hint = " Hint: " + HINTS["other_mode"]
-            raise CheckFailure(f"{name}: found {_fmt(arr)}; its share of the other modes is {share:.2e}, "
-                               f"above the tolerance 1e-6: it is not a pure modal start "
-                               f"(take the real part of the mode's right eigenvector).{hint}")
-        return f"{name}: ok (other modes' share {share:.1e} <= 1e-6)"
+        from .modes import longitudinal_modes, modes_by_name
 
-    def same_set(self, name: str, values) -> str:
-        """ex16-2: the eigenvalues in any order (both sides sorted before comparing)."""
-        _, arr = self._value(name, values)
-        ref = np.sort_complex(np.asarray(self._refs()[0][name]))
-        return self(name, np.sort_complex(arr), reference=ref)
+        A = self._given_A()
+        fc = flight_condition(self.variant)
+        mb = modes_by_name(longitudinal_modes(A, fc.U0, fc.cbar))
+        ph = mb["phugoid"] if "phugoid" in mb else mb["phugoid_real"]
+        groups = {"sp": np.array([complex(e) for e in mb["short_period"].eigenvalues]),
+                  "ph": np.array([complex(e) for e in ph.eigenvalues])}
+        w, V = np.linalg.eig(A)
+        proj = np.linalg.solve(V, arr)
+
+        def share(m):
+            own = np.array([np.min(np.abs(groups[m] - z)) < 1e-8 * max(1.0, abs(z)) for z in w])
+            big = np.abs(proj[own]).max()
+            return np.inf if big == 0 else float(np.abs(proj[~own]).max() / big)
+
+        s = share(mode)
+        if s <= 1e-6:
+            return f"{name}: ok (other modes' share {s:.1e} <= 1e-6)"
+        hint = " Hint: " + HINTS["other_mode"] if share("ph" if mode == "sp" else "sp") <= 1e-6 else ""
+        raise CheckFailure(f"{name}: its share of the other modes is {s:.2e}, above the tolerance 1e-6: it is "
+                           f"not a pure modal start (take the real part of the mode's right eigenvector).{hint}")
 
     def free_response(self, name: str, x, x0, t) -> str:
-        """ex16-2: x is e^{At} x0 on the grid t (the data behind the modal-response figure)."""
+        """ex16-2: x is e^{At} x0 on the grid t, with the student's own x0."""
+        if not self._judged(name):
+            return ""
+        _, xa = self._value(name, x)
         _, x0a = self._value(name.replace("x_", "x0_"), x0)
-        _, _, extra = self._refs()
         from scipy.linalg import expm
 
-        A = extra["A"]
+        A = self._given_A()
         ref = np.column_stack([expm(A * tk) @ x0a for tk in np.asarray(t, dtype=float)])
-        return self(name, x, reference=ref)
+        spec = ANSWERS[self.exercise][name]
+        if xa.shape == ref.shape and np.allclose(xa, ref, rtol=spec.rtol, atol=spec.atol * max(1.0, np.abs(x0a).max())):
+            return f"{name}: ok (e^(At) x0 of your x0, within relative tolerance {spec.rtol:g})"
+        if np.allclose(xa, ref * 180 / math.pi, rtol=spec.rtol, atol=spec.atol):
+            raise CheckFailure(f"{name}: not e^(At) x0 of your x0. Hint: {HINTS['degrees']}")
+        raise CheckFailure(f"{name}: not e^(At) x0 of your x0 within relative tolerance {spec.rtol:g}.")
+
+    def same_set(self, name: str, values) -> str:
+        """ex16-2: the eigenvalues in any order, each one once."""
+        if not self._judged(name):
+            return ""
+        _, arr = self._value(name, values)
+        if arr.size != 4 or min(abs(a - b) for i, a in enumerate(arr) for b in arr[i + 1:]) < 1e-12:
+            raise CheckFailure(f"{name}: expected 4 distinct eigenvalues, found {arr.size}.")
+        return self(name, arr)
+
+
+def _close(value, derived, spec):
+    try:
+        return bool(np.allclose(np.asarray(value, dtype=complex), np.asarray(derived, dtype=complex),
+                                rtol=spec.rtol, atol=spec.atol))
+    except (TypeError, ValueError):
+        return False
+
+
+def modes_of_matrix(A, U0: float, cbar: float) -> dict:
+    """The characteristics of the longitudinal modes of a student's own A_lon, identified by
+    eigenvector shape (for the chained checks: "this follows from your A_lon")."""
+    from .modes import longitudinal_modes, modes_by_name
+
+    try:
+        mb = modes_by_name(longitudinal_modes(np.asarray(A, dtype=float), U0, cbar))
+    except Exception:  # noqa: BLE001 - a student's matrix may have no such modes at all
+        return {}
+    out = {}
+    for s, n in (("sp", "short_period"), ("ph", "phugoid")):
+        if n in mb:
+            m = mb[n]
+            out.update({f"zeta_{s}": m.zeta, f"omega_n_{s}": m.omega_n, f"T_{s}": m.period, f"t_half_{s}": m.t_half})
+    return out

@@ -1,0 +1,289 @@
+"""Homework 16.1-16.8, the instructors' side: the reference answers of every variant, the
+classic mistakes, and the hash tables the student's self-checks compare with.
+
+Not part of the student's library (``smallpert.homework`` only reads the tables this module
+writes through ``tools/homework.py``). ``reference(exercise, student_id)`` or
+``reference(exercise, index=k)`` returns ``(answers, mistakes)``: ``mistakes[name][kind]`` is
+what the classic mistake ``kind`` gives.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "lib"))
+
+from smallpert import homework as hw  # noqa: E402
+from smallpert.homework import (ANSWERS, N_VARIANTS, T_DOUBLET, T_LAT, T_RELEASE, cell_key,  # noqa: E402
+                                entries, entry_hash, flight_condition, variant)
+
+
+
+def _lon(fc):
+    from smallpert.analysis import longitudinal_analysis
+    from smallpert.modes import modes_by_name
+
+    d, A, B, modes = longitudinal_analysis(fc)
+    return d, A, B, modes_by_name(modes)
+
+
+def _modes_ref(mb, r, wrong, A):
+    for s, name in (("sp", "short_period"), ("ph", "phugoid")):
+        m = mb[name]
+        r.update({f"zeta_{s}": m.zeta, f"omega_n_{s}": m.omega_n, f"T_{s}": m.period, f"t_half_{s}": m.t_half})
+    w = np.linalg.eigvals(A)
+    up = sorted(w[w.imag > 0], key=lambda z: -abs(z))  # picked by |lambda|: the mistake
+    for s, o, lam in (("sp", "ph", up[0]), ("ph", "sp", up[-1])):
+        by = {"zeta": -lam.real / abs(lam), "omega_n": abs(lam), "T": 2 * math.pi / lam.imag,
+              "t_half": math.log(2) / -lam.real}
+        for q in ("zeta", "omega_n", "T", "t_half"):
+            wrong.setdefault(f"{q}_{s}", {}).update(other_mode=r[f"{q}_{o}"], by_magnitude=by[q])
+
+
+def _left_chi(A, lam, T):
+    w, V = np.linalg.eig(A)
+    k = int(np.argmin(np.abs(w - lam)))
+    v = T @ np.linalg.inv(V)[k]
+    return v / v[-1]
+
+
+def _ref_1(v):
+    from smallpert.models import scaling_matrix_lon
+    from smallpert.modes import normalized_eigenvector
+
+    fc = flight_condition(v)
+    d, A, B, mb = _lon(fc)
+    T = scaling_matrix_lon(fc.U0, fc.cbar)
+    r = {k: getattr(d, k) for k in hw._DERIVS}
+    r["A_lon"] = A
+    wrong = {}
+    _modes_ref(mb, r, wrong, A)
+    for s, name in (("sp", "short_period"), ("ph", "phugoid")):
+        m = mb[name]
+        chi = normalized_eigenvector(m.eigenvector, T)
+        r[f"chi_{s}"], r[f"phase_{s}_deg"] = chi, np.degrees(np.angle(chi))
+        wrong[f"chi_{s}"] = {"left": _left_chi(A, m.eigenvalue, T), "conjugate": chi.conjugate()}
+        wrong[f"phase_{s}_deg"] = {"radians": np.angle(chi)}
+    A2 = A.copy()
+    A2[0, 0] = -A2[0, 0]  # part 4: the back side of the drag curve, X_u of the other sign
+    w = np.linalg.eigvals(A2)
+    lam = max(w, key=lambda z: z.real)
+    if not (lam.real > 0 and abs(lam.imag) > 0):
+        raise RuntimeError(f"ex16-1 variant {v['index']}: the back-side phugoid is not an unstable oscillation: {w}")
+    lam = complex(lam.real, abs(lam.imag))
+    r.update(zeta_back=-lam.real / abs(lam), omega_n_back=abs(lam), t_double_back=math.log(2) / lam.real)
+    wrong["zeta_back"] = {"sign_lost": lam.real / abs(lam)}
+    wrong["omega_n_back"] = {"sign_lost": -abs(lam)}
+    return r, wrong
+
+
+def _ref_2(v):
+    fc = flight_condition(v)
+    _, A, _, _ = _lon(fc)
+    return dict(eigenvalues=np.linalg.eigvals(A)), {}
+
+
+def doublet(v):
+    a, dur = v["amplitude_deg"], v["duration"]
+    return [0, 4.99, 5, 5 + dur, 5.01 + dur, 14.99, 15, 15 + dur, 15.01 + dur, 300], [0, 0, -a, -a, 0, 0, a, a, 0, 0]
+
+
+def _ref_3(v):
+    from smallpert import responses
+    from smallpert.models import longitudinal_system
+
+    fc = flight_condition(v)
+    d, A, B, mb = _lon(fc)
+    t = T_DOUBLET
+    de = np.radians(responses.piecewise_linear(t, *doublet(v)))
+    _, x = responses.forced_response(longitudinal_system(d, name="hw_ex16_3"), t, np.vstack([np.zeros_like(t), de]))
+    first = t <= 15.0
+    alpha = np.degrees(x[1] / fc.U0)
+    r = dict(delta_e=de, x=x, peak_alpha_deg=float(alpha[first].max()),
+             peak_q_deg_s=float(np.degrees(x[2][first]).max()), theta_15_deg=float(np.degrees(x[3][t == 15.0][0])))
+    k = 180 / math.pi
+    wrong = dict(x={"degrees": x * k}, delta_e={"degrees": de * k},
+                 **{n: {"degrees": r[n] * k, "radians": r[n] / k} for n in ("peak_alpha_deg", "peak_q_deg_s",
+                                                                           "theta_15_deg")})
+    return r, wrong
+
+
+def _ref_4(v):
+    fc = flight_condition(v)
+    d, A, B, mb = _lon(fc)
+    r, wrong = dict(A_lon=A), {}
+    _modes_ref(mb, r, wrong, A)
+    return r, wrong
+
+
+def _ref_5(v):
+    from scipy.linalg import expm
+
+    from smallpert import responses
+    from smallpert.nonlinear import LongitudinalModel, to_linear_states
+
+    fc = flight_condition(v)
+    amp = math.radians(v["amplitude_deg"])
+    law = ([0.0, 1.0, 1.0, 3.0, 3.0, 5.0, 5.0, 1e4], [0, 0, -amp, -amp, amp, amp, 0, 0])
+    model = LongitudinalModel.from_condition(fc, density="constant")
+    trim = model.trim()
+    t = np.linspace(0.0, 120.0, 601)
+    res = model.simulate(trim, t, elevator=lambda s: float(responses.piecewise_linear(s, *law)),
+                         breakpoints=(1.0, 3.0, T_RELEASE))
+    y0 = to_linear_states(trim, res.at(T_RELEASE))
+    d, A, B, mb = _lon(fc)
+    nl = res.perturbations(trim)
+    after = t >= T_RELEASE
+    step, y, u_lin = expm(A * (t[1] - t[0])), y0.copy(), []  # the grid is uniform: e^{A k dt} = (e^{A dt})^k
+    for _ in t[after]:
+        u_lin.append(y[0])
+        y = step @ y
+    u_lin = np.array(u_lin)
+    dx = (res.at(T_RELEASE) - trim.x)[:4]
+    r = dict(y_release=y0, dx_release=dx, trim_alpha_deg=math.degrees(trim.alpha),
+             trim_delta_e_deg=math.degrees(trim.delta_e), nl_peak_dV=float(np.abs(nl[0]).max()),
+             lin_peak_dV=float(np.abs(u_lin).max()), max_gap_dV=float(np.abs(nl[0][after] - u_lin).max()))
+    wrong = dict(dx_release={"degrees": dx * np.array([1, 180 / math.pi, 180 / math.pi, 180 / math.pi])})
+    return r, wrong
+
+
+def _ref_6(v):
+    from smallpert import approximations as approx
+
+    fc = flight_condition(v)
+    d, A, B, mb = _lon(fc)
+    a, co = approx.short_period(d), approx.short_period_coarse(d)
+    sp = mb["short_period"]
+    r = dict(zeta_sp=sp.zeta, omega_n_sp=sp.omega_n, zeta_sp_217=a.zeta, omega_n_sp_217=a.omega_n,
+             zeta_sp_218=co.zeta, omega_n_sp_218=co.omega_n)
+    wrong = dict(zeta_sp_217={"misprint": -(d.Zw + d.Mq + d.Mw * d.U0) / (2 * a.omega_n)})
+    return r, wrong
+
+
+def _ref_7(v):
+    from smallpert import approximations as approx
+
+    fc = flight_condition(v)
+    d, A, B, mb = _lon(fc)
+    ph = mb["phugoid"]
+    p, la = approx.phugoid(d), approx.lanchester(fc)
+    r = dict(zeta_ph=ph.zeta, omega_n_ph=ph.omega_n, zeta_ph_222=p.zeta, omega_n_ph_222=p.omega_n,
+             zeta_lanchester=la.zeta, omega_n_lanchester=la.omega_n)
+    wrong = dict(zeta_ph={"other_mode": mb["short_period"].zeta}, omega_n_ph={"other_mode": mb["short_period"].omega_n})
+    return r, wrong
+
+
+def _ref_8(v):
+    import control
+
+    from smallpert import responses
+    from smallpert.analysis import lateral_analysis
+    from smallpert.models import lateral_system
+    from smallpert.modes import modes_by_name
+
+    fc = flight_condition(v)
+    d, A, B, modes = lateral_analysis(fc)
+    ml = modes_by_name(modes)
+    t = T_LAT
+    sys_ = lateral_system(d, name="hw_ex16_8")
+    u = np.vstack([responses.pulse(t, math.radians(v["aileron_deg"]), 0.0, v["aileron_s"]), np.zeros_like(t)])
+    _, xa = responses.forced_response(sys_, t, u)
+    steady = control.dcgain(sys_)[:, 1] * math.radians(v["rudder_deg"])
+    dr = ml["dutch_roll"]
+    k = 180 / math.pi
+    r = dict(A_ld=A, B_ld=B, lambda_roll=ml["roll"].eigenvalue.real, lambda_spiral=ml["spiral"].eigenvalue.real,
+             zeta_dr=dr.zeta, omega_n_dr=dr.omega_n, T_dr=dr.period, x_aileron=xa,
+             phi_ss_rudder_deg=math.degrees(steady[3]), beta_ss_rudder_deg=math.degrees(steady[1]))
+    wrong = dict(x_aileron={"degrees": xa * k},
+                 phi_ss_rudder_deg={"radians": steady[3], "degrees": math.degrees(steady[3]) * k},
+                 beta_ss_rudder_deg={"radians": steady[1], "degrees": math.degrees(steady[1]) * k},
+                 lambda_roll={"other_mode": ml["spiral"].eigenvalue.real},
+                 lambda_spiral={"other_mode": ml["roll"].eigenvalue.real})
+    return r, wrong
+
+
+_REFERENCES = {"ex16-1": _ref_1, "ex16-2": _ref_2, "ex16-3": _ref_3, "ex16-4": _ref_4, "ex16-5": _ref_5,
+               "ex16-6": _ref_6, "ex16-7": _ref_7, "ex16-8": _ref_8}
+
+
+def reference(exercise: str, student_id: str = "", *, index: int | None = None):
+    """(answers, mistakes) of the student's variant (or of variant ``index``)."""
+    v = variant(exercise, student_id, index=index)
+    r, wrong = _REFERENCES[exercise](v)
+    for name, spec in ANSWERS[exercise].items():
+        if spec.choices:
+            r[name] = right_letter(exercise, v["index"], name)
+    return r, wrong
+
+
+# --- the tables ---------------------------------------------------------------------------------
+
+def accepted_keys(x: float, rtol: float, atol: float, angle: bool = False) -> set[str]:
+    """Every tolerance cell that meets [x - tol, x + tol], tol = atol + rtol |x| (numpy's
+    allclose): a value within tolerance always passes, one beyond about twice it never does."""
+    tol = atol + rtol * abs(x)
+    pts = [x + tol * k / 16 for k in range(-16, 17)]
+    if angle:  # the same direction one turn away (atan2 returns -pi or pi for a real negative)
+        pts += [p + s * 2 * math.pi for p in pts for s in (-1, 1) if abs(p + s * 2 * math.pi) <= math.pi + tol]
+    return {cell_key(p, rtol, atol) for p in pts}
+
+
+def salt_of(exercise: str, k: int) -> str:
+    return hashlib.sha256(f"smallpert-homework-salt:{exercise}:{k}".encode()).hexdigest()[:16]
+
+
+def _hashes(salt, name, spec, value, kind):
+    out = set()
+    if spec.choices:
+        return {entry_hash(salt, f"{name}[]|{kind}", str(value))}
+    arr = np.asarray(value, dtype=complex if spec.complex else float)
+    for lab, x, rtol, atol in entries(name, spec, arr):
+        if lab.endswith(".arg") and _modulus(arr, lab, name) <= spec.atol:
+            out.add(entry_hash(salt, f"{lab}|{kind}", "any"))  # a zero entry has no phase to check
+            continue
+        for key in accepted_keys(x, rtol, atol, angle=lab.endswith(".arg")):
+            out.add(entry_hash(salt, f"{lab}|{kind}", key))
+    return out
+
+
+def _modulus(arr, lab, name):
+    ix = lab[len(name) + 1:].split("]")[0]
+    if ix == "*":
+        return math.inf  # unordered complex answers: every phase is checked
+    idx = tuple(int(i) for i in ix.split(",")) if ix else ()
+    return abs(complex(arr[idx]))
+
+
+def table(exercise: str) -> dict:
+    """The hash table of every variant (1..N_VARIANTS) of one exercise."""
+    out = {}
+    for k in range(1, N_VARIANTS + 1):
+        r, wrong = reference(exercise, index=k)
+        salt = salt_of(exercise, k)
+        hashes = set()
+        for name, spec in ANSWERS[exercise].items():
+            if name not in r:  # checked by a relation (ex16-2's modal starts and responses)
+                continue
+            hashes |= _hashes(salt, name, spec, r[name], "ok")
+            for kind, alt in wrong.get(name, {}).items():
+                if kind in spec.mistakes:
+                    hashes |= _hashes(salt, name, spec, alt, kind)
+        out[str(k)] = dict(salt=salt, hashes=" ".join(sorted(hashes)))
+    return dict(exercise=exercise, iterations=hw.ITERATIONS, variants=out)
+
+
+# The right option of each multiple choice, as an index into smallpert.homework.MC[name][1].
+MC_RIGHT = {("ex16-1", "mc_cg"): 2, ("ex16-2", "mc_speed"): 1, ("ex16-3", "mc_doublet"): 3,
+            ("ex16-4", "mc_margin"): 0, ("ex16-5", "mc_linear"): 2, ("ex16-6", "mc_speed"): 3,
+            ("ex16-7", "mc_energy"): 1, ("ex16-8", "mc_spiral"): 0}
+
+
+def right_letter(exercise: str, k: int, name: str) -> str:
+    """The letter under which variant k's notebook shows the right option."""
+    order = hw.option_order(exercise, k, name)
+    return "abcd"[order.index(MC_RIGHT[exercise, name])]
