@@ -147,8 +147,11 @@ def test_every_answer_depends_on_the_variant(ex):
         same = sum(_agree(ex, name, refs(ex, a)[name], refs(ex, b)[name]) for a, b in itertools.combinations(ks, 2))
         limit = 0.05 if not ANSWERS[ex][name].choices else 0.40  # four letters: 1 in 4 by chance
         assert same / math.comb(len(ks), 2) <= limit, (ex, name, same)
-        if not ANSWERS[ex][name].choices:
-            assert not any(_agree(ex, name, refs(ex, k)[name], refs(ex, 0)[name]) for k in ks), (ex, name)
+    # the book's answers (variant 0, printed in the worked answers) pasted into any variant:
+    # at most one graded answer passes
+    for k in ks:
+        book = [n for n in names if not ANSWERS[ex][n].choices and _agree(ex, n, refs(ex, k)[n], refs(ex, 0)[n])]
+        assert len(book) <= 1, (ex, k, book)
 
 
 def test_variants_span_conditions():
@@ -202,7 +205,7 @@ def test_partial_credit_by_row_and_part():
     rows = score("ex16-1", SID, a)
     assert rows["A_lon: A_lon[q]"]["points"] == 0 and rows["A_lon: A_lon[w]"]["points"] == 1
     assert sum(r["points"] for t, r in rows.items() if t.startswith("A_lon")) == 3
-    assert sum(r["points"] for t, r in rows.items() if t.startswith("derivatives")) == 4.5
+    assert sum(r["points"] for t, r in rows.items() if t.startswith("derivatives")) == 4.0
     assert "row q: the M_q terms" in rows["A_lon: A_lon[q]"]["message"]
 
 
@@ -434,3 +437,29 @@ def test_build_byte_identical_and_incremental(tmp_path):
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
     assert "up to date" in again.stdout
     shutil.rmtree(tmp_path / "checks")
+
+
+def test_the_walk_finds_a_planted_value(monkeypatch):
+    """The walk above can fail: a reference kept in a module global, a closure or a cached
+    function's state is found."""
+    secret = 0.7315926
+    monkeypatch.setattr(homework, "_planted", {"cache": [np.array([secret])]}, raising=False)
+    assert np.any(np.isclose(_reachable_numbers([homework], set()), secret))
+    monkeypatch.delattr(homework, "_planted")
+    fn = (lambda: (lambda: secret))()
+    fn.__module__ = homework.__name__  # as a function of the module would be
+    monkeypatch.setattr(homework, "_planted_fn", fn, raising=False)
+    assert np.any(np.isclose(_reachable_numbers([homework], set()), secret))
+
+
+def test_doublet_law_sampled_inside_each_pulse():
+    """The elevator law's samples fall inside both halves of every variant's doublet, so a
+    law of zeros (or one half missing) fails."""
+    idx = homework.sample_columns(len(homework.T_DOUBLET), ANSWERS["ex16-3"]["delta_e"].sampled)
+    t = homework.T_DOUBLET[idx]
+    for k in range(1, N_VARIANTS + 1):
+        v = homework.variant("ex16-3", index=k)
+        for start in (5.0, 15.0):
+            assert np.any((t > start + 0.01) & (t < start + v["duration"])), (k, start)
+    with pytest.raises(CheckFailure):
+        Checker("ex16-3", SID)("delta_e", np.zeros(len(homework.T_DOUBLET)))

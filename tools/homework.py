@@ -154,6 +154,9 @@ def hints_are_html(path: Path, nb) -> None:
 def clean(nb, *, outputs: bool):
     """Stable, minimal metadata; no outputs in the release."""
     nb.metadata = {k: nb.metadata[k] for k in ("kernelspec", "language_info") if k in nb.metadata}
+    # the kernelspec as the pack's kernel names itself: JupyterLab rewrites a different
+    # display name on opening, and the tab would show as modified
+    nb.metadata["kernelspec"] = dict(display_name="Python 3 (ipykernel)", language="python", name="python3")
     nb.metadata.pop("language_info", None) if not outputs else None
     for i, cell in enumerate(nb.cells):
         cell["id"] = f"cell-{i:03d}"
@@ -254,7 +257,7 @@ def main(argv=None) -> int:
     # two processes (the references are Python-bound); the slowest (16.5's 40 nonlinear flights) first
     order = sorted(nbs, key=lambda ex: (ex != "ex16-5", ex))
     with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("fork")) as pool:
-        tables = dict(zip(order, pool.map(homework_reference.table, order)))
+        tables = dict(zip(order, pool.map(homework_reference.table, order), strict=True))
     for ex, tab in tables.items():
         (checks / f"{ex}.json").write_text(json.dumps(tab, indent=0, sort_keys=True) + "\n")
     os.environ["SMALLPERT_HOMEWORK_CHECKS"] = str(checks)

@@ -70,8 +70,18 @@ def _draw(exercise: str, k: int) -> dict:
     v = dict(SOURCE[exercise])
     w = u(0.85, 1.10)
     v["weight"] = w if abs(w - 1.0) >= 0.02 else round(w + (0.04 if w >= 1.0 else -0.04), 3)  # never the book's
+    if exercise in ("ex16-1", "ex16-4", "ex16-6", "ex16-7", "ex16-8"):
+        # an independent speed: the weight alone hardly moves M_w U0 or N_beta (both scale as
+        # qbar / I), so the short period and the Dutch roll would repeat from variant to variant
+        # (drawn as r = qbar/I relative to the data's, kept 4 % or more away from 1)
+        r = u(0.80, 1.25)
+        r = r if abs(r - 1.0) >= 0.04 else round(r + (0.08 if r >= 1.0 else -0.08), 3)
+        v["speed"] = round(math.sqrt(v["weight"] * r), 4)
     if exercise == "ex16-1":
         v.update(condition=_OSC[(k - 1) % 4], static_margin=u(0.12, 0.30))
+        if v["condition"] == "2" and v["speed"] ** 2 < v["weight"]:
+            # slower than the data in the approach condition, the phugoid grows (no time to half)
+            v["speed"] = round(math.sqrt(v["weight"] * (2.0 - v["speed"] ** 2 / v["weight"])), 4)
     elif exercise == "ex16-2":
         v.update(condition=("2", "5", "7", "9", "10")[(k - 1) % 5])
     elif exercise == "ex16-3":
@@ -83,8 +93,7 @@ def _draw(exercise: str, k: int) -> dict:
     elif exercise == "ex16-6":
         v.update(condition=_OSC[(k - 1) % 4], static_margin=u(0.10, 0.30))
     elif exercise == "ex16-7":
-        sp = u(0.92, 1.08)
-        v.update(condition=_OSC[(k - 1) % 4], speed=sp if abs(sp - 1.0) >= 0.02 else round(sp + 0.04, 3))
+        v.update(condition=_OSC[(k - 1) % 4])
     elif exercise == "ex16-8":
         v.update(aileron_deg=u(0.5, 3.0, 2), aileron_s=u(0.5, 3.0, 2), rudder_deg=u(0.5, 2.5, 2))
     return v
@@ -185,7 +194,7 @@ class Answer:
     rows: tuple = ()
     words: dict | None = None
     choices: tuple = ()  # a multiple choice: the letters allowed
-    sampled: bool = False  # a long time history: only sample_columns(...) are checked
+    sampled: int = 0  # a long time history: only sample_columns(n, sampled) are checked
 
 
 def _a(shape=(), rtol=1e-3, atol=1e-9, unit="", complex=False, mistakes=(), **kw):
@@ -210,11 +219,11 @@ def _lon_modes(other=True):
 
 
 def _time_history(n, atol):
-    return _a((4, n), 1e-3, atol, mistakes=("degrees",), sampled=True)
+    return _a((4, n), 1e-3, atol, mistakes=("degrees",), sampled=24)
 
 
 ANSWERS: dict[str, dict[str, Answer]] = {
-    "ex16-1": {**{k: _a(rtol=1e-4, atol=1e-9) for k in _DERIVS},
+    "ex16-1": {**{k: _a(rtol=1e-4, atol=1e-9) for k in _DERIVS if k != "Mu"},  # M_u: zero where C_M_M is
                "A_lon": _a((4, 4), 1e-4, 1e-9, rows=_LON, words=_A_LON_WORDS),
                **_lon_modes(),
                "chi_sp": _a((4,), 1e-3, 1e-6, complex=True, mistakes=("left", "conjugate")),
@@ -226,7 +235,8 @@ ANSWERS: dict[str, dict[str, Answer]] = {
     "ex16-2": {"eigenvalues": _a(None, 1e-4, 1e-9, complex=True), "x0_sp": _a((4,)), "x0_ph": _a((4,)),
                "x_sp": _a((4, len(T_SP)), 1e-3, 1e-6), "x_ph": _a((4, len(T_PH)), 1e-3, 1e-6),
                "mc_speed": _mc("a", "b", "c", "d")},
-    "ex16-3": {"delta_e": _a((len(T_DOUBLET),), 1e-6, 1e-9, "rad", mistakes=("degrees",), sampled=True),
+    # the elevator law every 0.25 s: at least one sample inside each half of the shortest doublet
+    "ex16-3": {"delta_e": _a((len(T_DOUBLET),), 1e-6, 1e-9, "rad", mistakes=("degrees",), sampled=240),
                "x": _time_history(len(T_DOUBLET), 1e-5),
                "peak_alpha_deg": _a(unit="deg", mistakes=("degrees", "radians")),
                "peak_q_deg_s": _a(unit="deg/s", mistakes=("degrees", "radians")),
@@ -368,9 +378,10 @@ def entries(name: str, spec: Answer, arr: np.ndarray):
     if spec.shape is None:
         items = [("*", z) for z in arr.ravel()]
     elif arr.ndim == 2 and spec.sampled:
-        items = [(f"{i},{j}", arr[i, j]) for i in range(arr.shape[0]) for j in sample_columns(arr.shape[1])]
+        items = [(f"{i},{j}", arr[i, j]) for i in range(arr.shape[0])
+                 for j in sample_columns(arr.shape[1], spec.sampled)]
     elif arr.ndim == 1 and spec.sampled:
-        items = [(f"{j}", arr[j]) for j in sample_columns(arr.shape[0])]
+        items = [(f"{j}", arr[j]) for j in sample_columns(arr.shape[0], spec.sampled)]
     else:
         items = [(",".join(map(str, ix)), arr[ix]) for ix in np.ndindex(arr.shape)] if arr.ndim else [("", arr[()])]
     for ix, z in items:
