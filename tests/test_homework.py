@@ -346,8 +346,6 @@ def _reachable_numbers(roots, skip):
         if isinstance(o, (types.FunctionType, types.MethodType)) and \
                 getattr(o, "__module__", homework.__name__) != homework.__name__:
             continue
-        if isinstance(o, type(np)):
-            continue
         for slot in getattr(type(o), "__slots__", ()):
             if hasattr(o, slot):
                 todo.append(getattr(o, slot))
