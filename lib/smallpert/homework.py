@@ -396,11 +396,16 @@ def entries(name: str, spec: Answer, arr: np.ndarray):
 
 
 def checks_dir() -> Path:
+    """Where the hash tables are: ``$SMALLPERT_HOMEWORK_CHECKS``, else ``book/homework/checks``
+    of the pack, else ``homework/checks`` (the student distribution's layout)."""
     env = os.environ.get("SMALLPERT_HOMEWORK_CHECKS")
     if env:
         return Path(env)
     from .paths import project_root
 
+    for d in (project_root() / "book" / "homework" / "checks", project_root() / "homework" / "checks"):
+        if d.is_dir():
+            return d
     return project_root() / "book" / "homework" / "checks"
 
 
