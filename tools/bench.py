@@ -160,18 +160,25 @@ def main() -> int:
 
 
 def homework_times() -> None:
-    """The homework: its release built from scratch (into a scratch folder), the 8 solutions
-    graded in their sandboxes, and the grading tests (test-grading, budget about 60 s)."""
+    """The homework: its release built from scratch (into a scratch folder), the solutions
+    graded in their sandboxes and without (the sandbox's own cost, goal at most 1.3x), and the
+    grading tests (test-grading, budget about 60 s)."""
+    solutions = sorted((ROOT / "book/homework/solutions").glob("*.ipynb"))
     with tempfile.TemporaryDirectory() as tmp:
         build, _ = sh([PY, "tools/homework.py", "--all", "--out", str(Path(tmp) / "hw")])
-        grade, out = sh([PY, "tools/grade.py", "book/homework/solutions", str(Path(tmp) / "grades.csv")])
+        boxed, _ = sh([PY, "tools/grade.py", "--restart", "book/homework/solutions", str(Path(tmp) / "a.csv")])
+        bare, _ = sh([PY, "tools/grade.py", "--restart", "--no-sandbox", "book/homework/solutions",
+                      str(Path(tmp) / "b.csv")])
     tests, tout = sh(["make", "-s", "test-grading"], env={k: v for k, v in os.environ.items() if k != "CI"})
     summary = [line for line in tout.splitlines() if re.search(r"\d+ passed", line)]
+    n = max(1, len(solutions))
     print("\nthe homework (s)")
-    print(f"make homework, all 8 from scratch: {build:.1f}")
-    print(f"grading the 8 solutions (sandboxed): {grade:.1f}")
+    print(f"make homework, all {n} from scratch: {build:.1f}")
+    print(f"grading the {n} solutions: sandboxed {boxed:.1f} ({boxed / n:.1f} a notebook), unsandboxed "
+          f"{bare:.1f} ({bare / n:.1f} a notebook): {boxed / bare:.2f}x (goal <= 1.3)")
     print(f"make test-grading: {tests:.1f} ({summary[-1].strip() if summary else 'no summary'}; budget about 60)")
     budget("make test-grading", tests, 60, "s")
+    budget("grading, sandboxed / unsandboxed", boxed / bare, 1.3, "x")
 
 
 def book_times() -> None:
