@@ -49,7 +49,8 @@ TIMEOUT = 120
 
 
 def common_inputs() -> list[Path]:
-    files = [Path(__file__), Path(__file__).with_name("kernel_state.py"), Path(__file__).with_name("homework_reference.py"), ROOT / "environment.txt", ROOT / "matplotlibrc"]
+    files = [Path(__file__), Path(__file__).with_name("kernel_state.py"), Path(__file__).with_name("homework_reference.py"), ROOT / "environment.txt",
+             ROOT / "environment-dev.txt", ROOT / "matplotlibrc"]  # dev: nbgrader makes the release
     files += sorted((ROOT / "lib" / "smallpert").rglob("*.py"))
     files += sorted((ROOT / "data").rglob("*.toml"))
     return files
