@@ -90,9 +90,11 @@ LARCSIM = {"Xu": -0.0451, "Xw": 0.03607, "Zu": -0.3697, "Zw": -2.0244, "Zde": -2
            "Mq": -2.0767, "Lbeta": -15.982, "Lp": -8.402, "Lr": 2.193, "Lda": 28.984,
            "Nbeta": 4.495, "Np": -0.3498, "Nr": -0.7605, "Nda": -0.2218, "Ndr": -4.597,
            "Yv": -0.2543, "Ldr": 2.548, "Mde": -11.1892}
-# SI -> the report's ft units; L_da of Table B.1 has the opposite sign convention
+# SI -> the report's ft units. The book's aileron convention (positive: right wing down) is
+# LaRCsim's for L_da; its N_da keeps the sign of Nelson's (other) convention, so LaRCsim's pair
+# (L_da > 0, N_da < 0) is not one convention applied to Nelson's pair: N_da is compared in size.
 _TO_FT = {"Zde": 1 / FT, "Mw": FT}
-_SIGN = {"Lda": -1}
+_SIGN = {"Nda": -1}
 
 
 def _navion_ft():

@@ -67,6 +67,9 @@ COEFFICIENTS = MappingProxyType({**_LON, **_LAT})
 
 # --- the schemas: one entry per field ------------------------------------------------------
 
+# A positive aileron deflection rolls the right wing down in every model of the book.
+AILERON_CONVENTIONS = ("right_wing_down", "right_wing_up")
+AILERON_DERIVATIVES = ("CY_da", "Cl_da", "Cn_da")
 _SUBSONIC = "the model and its compressibility corrections 16.172-16.175 are subsonic"
 
 _TOP = {
@@ -75,6 +78,9 @@ _TOP = {
     "gravity": Field("acceleration", positive=True),
     "thrust_law": Field("choice", required=True, choices=tuple(THRUST_LAWS), label="thrust law"),
     "airplane_class": Field("choice", choices=AIRPLANE_CLASSES, label="airplane class"),
+    # What a positive aileron deflection does in the file's data. The book has one convention,
+    # right wing down (L_delta_a > 0, the B747's); a file in the other one is normalised on load.
+    "aileron_convention": Field("choice", choices=AILERON_CONVENTIONS, label="aileron sign convention"),
     "geometry": Field("table", required=True),
     "conditions": Field("table", required=True),
     "notes": Field("text"),
@@ -293,6 +299,8 @@ def _load_condition(top: dict, cid: str, raw, *, file: str, g: float, geometry: 
     where = Where(file, cid)
     f = read_table(raw, _CONDITION, where)
     coefficients = read_table(f["coefficients"], _COEFFICIENTS, where.inside("coefficients"), what="coefficient")
+    if top["aileron_convention"] == "right_wing_up":  # the deflection's sign flips: all three derivatives do
+        coefficients = {k: (-v if k in AILERON_DERIVATIVES and v is not None else v) for k, v in coefficients.items()}
     thrust = read_table(f["thrust"] or {}, _thrust_schema(top["thrust_law"]), where.inside("thrust"))
     try:
         atm = isa(f["altitude"])
