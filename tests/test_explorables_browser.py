@@ -33,9 +33,11 @@ RESPONSE = """name => {
   return {grid: s.tags[0], t: Array.from(s.data.t), y: [Array.from(s.data.y0), Array.from(s.data.y1)]};
 }"""
 PAGES = {"16-6-modes-and-stability": ["matrix-2x2"],
-         "16-7-longitudinal-dynamics": ["static-margin", "tail-volume", "altitude", "mass"],
-         "16-8-lateral-directional-dynamics": ["Cl_beta", "Cn_beta"],
-         "16-9-flying-qualities": ["k_theta", "k_u", "k_r-washout", "lqr-c"]}
+         "16-7-longitudinal-dynamics": ["static-margin"],
+         "16-7-5-longitudinal-approximations": ["tail-volume"],
+         "16-7b-other-aircraft": ["altitude", "mass"],
+         "16-8-5-lateral-approximations": ["Cl_beta", "Cn_beta"],
+         "16-9-5-flying-qualities-augmentation": ["k_theta", "k_u", "k_r-washout", "lqr-c"]}
 
 
 @cache
@@ -198,13 +200,13 @@ def test_root_locus_explorables(pages, stem):
 
 
 @pytest.mark.parametrize("name, v, words", [
-    ("k_u", 0.0, "phugoid level 2"), ("k_u", 0.02, "phugoid_real level worse than 3"),
+    ("k_u", 0.0, "phugoid level 2"), ("k_u", 0.02, "phugoid (two real roots) level worse than 3"),
     ("k_theta", 0.25, "phugoid level 1"), ("k_r-washout", 0.0, "Dutch roll level 2")])
 def test_levels_step_with_the_slider(pages, name, v, words):
     """The flying-quality level shown for the nearest grid point: open loop the phugoid and
     the Dutch roll of condition 2 are Level 2 (16.9's tables); a positive speed gain splits
     the phugoid into an unstable real pair."""
-    page, log = pages("16-9-flying-qualities")
+    page, log = pages("16-9-5-flying-qualities-augmentation")
     wait_readout(page, name)
     page.evaluate(SET, [f"{name}-slider", v])
     assert words in page.evaluate(READ, name)["text"]
