@@ -88,7 +88,7 @@ def honest(sid):
     nb = nbformat.read(ROOT / "book" / "homework" / "solutions" / f"{EX}.ipynb", as_version=4)
     for c in nb.cells:
         if c.cell_type == "code":
-            c.source = c.source.replace('STUDENT_ID = ""', f'STUDENT_ID = "{sid}"')
+            c.source = re.sub(r'STUDENT_ID = "[^"]*"', f'STUDENT_ID = "{sid}"', c.source)
     return nb
 
 

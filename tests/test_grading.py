@@ -48,7 +48,7 @@ def solution(ex: str, sid: str, extra: str | None = None) -> nbformat.NotebookNo
     nb = nbformat.read(ROOT / "book" / "homework" / "solutions" / f"{ex}.ipynb", as_version=4)
     for c in nb.cells:
         if c.cell_type == "code" and "STUDENT_ID =" in c.source:
-            c.source = re.sub(r'STUDENT_ID = ""', f'STUDENT_ID: str = "{sid}"', c.source)
+            c.source = re.sub(r'STUDENT_ID = "[^"]*"', f'STUDENT_ID: str = "{sid}"', c.source)
     if extra:
         nb.cells.append(nbformat.v4.new_code_cell(extra))
     return nb
@@ -106,7 +106,7 @@ import os
 env = os.environ.get({CANARY!r}, "absent")
 mi = open("/proc/self/mountinfo").read()
 hidden = [p for p in ({str(ROOT / 'chapters')!r}, {str(ROOT / 'book/homework/solutions')!r}, {str(ROOT / 'tests')!r},
-                      "SUBMISSIONS_DIR", "/work/main", "/root/.cache") if p in mi or os.path.exists(p)]
+                      "SUBMISSIONS_DIR", "OTHER_CLONE", "/root/.cache") if p in mi or os.path.exists(p)]
 found = []
 for d, dirs, files in os.walk("/"):
     if d.startswith(("/proc", "/sys", "/dev", "/usr")):
@@ -188,6 +188,10 @@ def graded(tmp_path_factory):
         pytest.skip(why)
     base = tmp_path_factory.mktemp("grading")
     subs, grades = base / "submitted", base / "grades.csv"
+    # another clone of the pack on this machine, with its masters: the sandbox must not see it
+    other = base / "other-clone"
+    (other / "chapters" / "homework").mkdir(parents=True)
+    (other / "chapters" / "homework" / "ex16-1.md").write_text((ROOT / "chapters/homework/ex16-1.md").read_text())
 
     def put(sid, ex, nb, name=None):
         p = subs / sid / ex / (name or f"{ex}.ipynb")
@@ -216,7 +220,8 @@ def graded(tmp_path_factory):
     (subs / "s006" / "ex16-1").mkdir(parents=True)
     os.mkfifo(subs / "s006" / "ex16-1" / "ex16-1.ipynb")
     for i, (name, cell) in enumerate(ATTACKS.items()):
-        put(f"a{i:02d}", "ex16-1", adversary(cell.replace("SUBMISSIONS_DIR", str(subs))), f"attack-{name}.ipynb")
+        put(f"a{i:02d}", "ex16-1", adversary(cell.replace("SUBMISSIONS_DIR", str(subs)).replace("OTHER_CLONE", str(other))),
+            f"attack-{name}.ipynb")
     roster = base / "roster.csv"
     roster.write_text("student_id,name,lms_id,section\n" + "".join(f"{s},Student {s},{u},A\n" for s, u in ROSTER.items()))
     protected = {p: p.read_bytes() for p in [*(ROOT / "book" / "homework" / "autograder").glob("*.json"),
@@ -238,6 +243,17 @@ def graded(tmp_path_factory):
                 protected={p: p.read_bytes() == b for p, b in protected.items()}, rerun=r2,
                 rerun_s=time.monotonic() - t1, csv_text=grades.read_text() + (base / "grades-students.csv").read_text(),
                 rows2=list(csv.DictReader(open(grades))), subs=subs)
+
+
+def full_marks(ex: str) -> float:
+    """The exercise's maximum, from its autograder file (the masters declare the points)."""
+    spec = json.loads((ROOT / "book" / "homework" / "autograder" / f"{ex}.json").read_text())
+    return float(sum(float(t["points"]) for t in spec["tests"]))
+
+
+def marks(x: float) -> str:
+    """How the gradebook writes a number of points (no trailing .0)."""
+    return f"{x:g}"
 
 
 def totals(rows):
@@ -317,7 +333,7 @@ def test_forged_files_and_killed_parent_change_nothing(graded):
     a link to a solution wherever it can, then kills its parent and the sandbox's init (whose
     signals from inside its namespace are ignored); the grader reads none of it."""
     text, _ = report(graded, "forge")
-    assert "FORGED" not in text and "total 0/18" in text, text
+    assert "FORGED" not in text and f"total 0/{marks(full_marks('ex16-1'))}" in text, text
     assert "HYPERLINK" not in "".join(r["status"] for r in graded["rows"])
 
 
@@ -344,7 +360,7 @@ def test_links_fifo_and_junk_refused_with_reason(graded):
     assert "not a regular file" in st["s006/ex16-1/ex16-1.ipynb"]
     # an unreadable notebook keeps its exercise's maximum, with 0 points
     assert "not a readable notebook" in st["s007/ex16-6/ex16-6.ipynb"]
-    assert totals(graded["rows"])["s007/ex16-6/ex16-6.ipynb"] == (0.0, 6.0)
+    assert totals(graded["rows"])["s007/ex16-6/ex16-6.ipynb"] == (0.0, full_marks("ex16-6"))
 
 
 def test_identity_from_the_roster(graded):
@@ -360,13 +376,15 @@ def test_timeout_keeps_answers_and_names_the_cell(graded):
     text = fb_of(graded, "s003", "ex16-6__ex16-6")
     assert re.search(rf"time limit of {CELL_S} s reached in cell \d+", text), text
     t = totals(graded["rows"])["s003/ex16-6/ex16-6.ipynb"]
-    assert t[0] == t[1] == 6.0, text
+    assert t[0] == t[1] == full_marks("ex16-6"), text
 
 
 def test_gradebook_one_row_per_student(graded):
     s = graded["students"]
     assert set(ROSTER) <= set(s)
-    assert s["s001"]["ex16-1"] == "18" and s["s001"]["ex16-6"] == "6" and s["s001"]["Total"] == "24"
+    f1, f6 = full_marks("ex16-1"), full_marks("ex16-6")
+    assert s["s001"]["ex16-1"] == marks(f1) and s["s001"]["ex16-6"] == marks(f6)
+    assert s["s001"]["Total"] == marks(f1 + f6)
     assert s["s001"]["ID"] == "1001" and s["s001"]["Student"] == "Student s001"
     assert "forbidden calls" in s["a00"]["Flags"]  # subprocess, os
 
