@@ -122,10 +122,9 @@ def test_no_reference_value_outside_the_book(pack, references):
     assert hits(pack, references, book=False) == []
 
 
-@pytest.mark.xfail(reason="issue 20: ex16-8's variants all use condition 2, whose modes the book's 16.9 "
-                   "notebook prints; the homework helper makes every graded answer depend on the variant",
-                   strict=False)
 def test_no_reference_value_in_the_book(pack, references):
+    """No student's answer can be read off a table of the book (issue 20: every graded answer
+    depends on the variant, and variant 0, the book's, is never assigned)."""
     assert hits(pack, references, book=True) == []
 
 
