@@ -20,6 +20,7 @@ parts:
       - file: notebooks/data-and-sources
   - caption: "For instructors: derivations checked, validation, errata"
     chapters:
+      - file: notebooks/instructors-checks-16-1-16-6
       - file: notebooks/16-7a-stability-derivatives
       - file: notebooks/16-7b-other-aircraft
       - file: notebooks/16-8a-validation-cr2144
