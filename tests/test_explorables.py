@@ -76,7 +76,7 @@ def test_response_is_the_free_response():
     from scipy.linalg import expm
 
     x = np.linspace(0.0, 3.0, 31)
-    r = explorables.Response(np.linspace(0.0, 5.0, 51), (1.0, 0.0), {"x1": 0, "x2": 1}, stride=10)
+    r = explorables.FreeResponse(np.linspace(0.0, 5.0, 51), (1.0, 0.0), {"x1": 0, "x2": 1}, stride=10)
     ys = explorables._free_responses(np.stack([A_of(p) for p in x[::10]]), r)
     assert np.allclose(ys[2][:, 37], expm(A_of(x[20]) * r.t[37]) @ [1.0, 0.0], atol=1e-12)
     e = explorables.root_locus("osc", A_of, x, parameter="p", response=r)
@@ -84,6 +84,6 @@ def test_response_is_the_free_response():
 
 
 def test_bad_response_time_grid():
-    r = explorables.Response(np.array([0.0, 1.0, 3.0]), (1.0, 0.0), {"x1": 0})
+    r = explorables.FreeResponse(np.array([0.0, 1.0, 3.0]), (1.0, 0.0), {"x1": 0})
     with pytest.raises(ModelError, match="evenly spaced"):
         explorables.root_locus("osc", A_of, [0.0, 1.0, 2.0], parameter="p", response=r)

@@ -72,7 +72,7 @@ def _not_finite(doc) -> str | None:
 def _analyse(fc, axis: str):
     """The modes of condition ``fc`` on ``axis``; every failure as a DataError naming the
     file and the condition."""
-    from .analysis import modes_of
+    from .analysis import modes_of  # the analysis pulls numpy, scipy (~1 s): `--help` and bad arguments answer without
     from .errors import DataError, SmallpertError
 
     try:
@@ -113,7 +113,7 @@ def main(argv=None) -> int:
     except _UsageError as exc:
         return _fail(exc, as_json)
 
-    from .data import load_aircraft
+    from .data import load_aircraft  # pint (~0.3 s) only once the arguments parse
     from .errors import SmallpertError
 
     with warnings.catch_warnings():

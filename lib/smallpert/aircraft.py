@@ -7,28 +7,33 @@ The fields of each table are the schemas below (:mod:`smallpert.schema` checks t
 what one field cannot say alone (exactly one of Mach and airspeed, an inertia tensor that
 exists, a mass matrix that can be inverted) is checked after them.
 
->>> ac = load_aircraft("b747")              # doctest: +SKIP
->>> fc = ac.condition("2")                  # doctest: +SKIP
->>> fc.U0, fc.rho, fc.m                     # doctest: +SKIP
+>>> ac = load_aircraft("b747")
+>>> fc = ac.condition("2")
+>>> round(fc.U0, 2), round(fc.rho, 3), round(fc.m)  # Section 16.7.4: 85.07 m/s, 1.225 kg/m^3, 255753 kg
+(85.07, 1.225, 255753)
 """
 
 from __future__ import annotations
 
 import math
+import numbers
 import re
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Mapping
 
+from .atmosphere import isa
+from .coefficients import COEFFICIENTS
 from .datafiles import read_toml, resolve
-from .errors import DataError
+from .errors import DataError, UnknownNameError
 from .paths import data_dir
 from .provenance import read_provenance
 from .schema import Field, Where, read_table
+from .validate import instance
 from .variants import Variants
 
 __all__ = [
-    "Aircraft", "FlightCondition", "load_aircraft", "aircraft_names",
+    "Aircraft", "FlightCondition", "load_aircraft", "aircraft_names", "condition_argument",
     "COEFFICIENTS", "THRUST_LAWS", "STANDARD_GRAVITY", "AIRPLANE_CLASSES", "FLIGHT_PHASES",
 ]
 
@@ -45,25 +50,6 @@ THRUST_LAWS = MappingProxyType({
 AIRPLANE_CLASSES = ("I", "II-C", "II-L", "III", "IV")
 FLIGHT_PHASES = ("A", "B", "C")
 
-# Aerodynamic coefficients and derivatives a condition may give, with their kind.
-# Angular derivatives are per radian; rate derivatives are with respect to the
-# non-dimensional rates (q cbar / 2U0, alphadot cbar / 2U0, p b / 2U0, r b / 2U0).
-_LON = {
-    "CL": "dimensionless", "CD": "dimensionless",
-    "CL_alpha": "per_angle", "CD_alpha": "per_angle", "CM_alpha": "per_angle",
-    "CL_alphadot": "per_angle", "CD_alphadot": "per_angle", "CM_alphadot": "per_angle",
-    "CL_q": "per_angle", "CD_q": "per_angle", "CM_q": "per_angle",
-    "CL_M": "dimensionless", "CD_M": "dimensionless", "CM_M": "dimensionless",
-    "CL_de": "per_angle", "CD_de": "per_angle", "CM_de": "per_angle",
-}
-_LAT = {
-    "CY_beta": "per_angle", "Cl_beta": "per_angle", "Cn_beta": "per_angle",
-    "CY_p": "per_angle", "Cl_p": "per_angle", "Cn_p": "per_angle",
-    "CY_r": "per_angle", "Cl_r": "per_angle", "Cn_r": "per_angle",
-    "CY_da": "per_angle", "Cl_da": "per_angle", "Cn_da": "per_angle",
-    "CY_dr": "per_angle", "Cl_dr": "per_angle", "Cn_dr": "per_angle",
-}
-COEFFICIENTS = MappingProxyType({**_LON, **_LAT})
 
 # --- the schemas: one entry per field ------------------------------------------------------
 
@@ -120,7 +106,19 @@ _CONDITION_ID = re.compile(r"[A-Za-z0-9_-]{1,32}")
 
 
 def aircraft_names() -> list[str]:
-    """Names of the aircraft files under ``data/aircraft`` (sorted)."""
+    """Names of the aircraft files under ``data/aircraft`` (sorted).
+
+    Returns
+    -------
+    list of str
+        The names :func:`load_aircraft` accepts.
+
+    Examples
+    --------
+    >>> import smallpert as sp
+    >>> "b747" in sp.aircraft_names()
+    True
+    """
     return sorted(p.stem for p in (data_dir() / "aircraft").glob("*.toml"))
 
 
@@ -161,6 +159,12 @@ class FlightCondition(Variants):
     airplane_class: str | None = None  # MIL-F-8785C 3.1.1, from the aircraft file
     flight_phase: str | None = None  # MIL-F-8785C 3.1.11.2 category of this condition
 
+    def __post_init__(self):
+        """The checks of a loaded condition, made again however the condition was made
+        (``with_values``, ``dataclasses.replace``, the constructor): a :class:`DataError`
+        naming the file, the condition and the field."""
+        _check_condition(self)
+
     @property
     def qbar(self) -> float:
         """Reference dynamic pressure qbar_0 = rho_0 U0^2 / 2."""
@@ -178,7 +182,7 @@ class FlightCondition(Variants):
     def coefficient(self, name: str) -> float:
         """The coefficient ``name``; a clear :class:`DataError` if the file does not give it."""
         if name not in COEFFICIENTS:
-            raise KeyError(f"{name!r} is not a coefficient smallpert knows")
+            raise UnknownNameError(f"{name!r} is not a coefficient smallpert knows; known: {', '.join(COEFFICIENTS)}")
         try:
             return self.coefficients[name]
         except KeyError:
@@ -193,6 +197,60 @@ class FlightCondition(Variants):
         if value is None:
             raise DataError("missing field (needed here)", file=self.file, condition=self.id, field=name)
         return value
+
+
+_POSITIVE = ("U0", "rho", "a", "g", "m", "S", "cbar", "Iyy")
+_POSITIVE_IF_GIVEN = ("b", "Ixx", "Izz")
+_FINITE_IF_GIVEN = ("altitude", "alpha_B", "static_margin", "Ixz")
+
+
+def _number(fc, name: str, value):
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value):
+        raise DataError(f"must be a finite number, got {value!r}", file=fc.file, condition=fc.id, field=name)
+    return value
+
+
+def _check_condition(fc) -> None:
+    """What a FlightCondition must be, whoever made it (the loader checks the same and more,
+    with the file's own field names)."""
+    def fail(message, name):
+        raise DataError(message, file=fc.file, condition=fc.id, field=name)
+
+    for name in _POSITIVE:
+        if not _number(fc, name, getattr(fc, name)) > 0:
+            fail(f"must be > 0, got {getattr(fc, name)!r}", name)
+    for name in _POSITIVE_IF_GIVEN:
+        value = getattr(fc, name)
+        if value is not None and not _number(fc, name, value) > 0:
+            fail(f"must be > 0, got {value!r}", name)
+    for name in _FINITE_IF_GIVEN:
+        if getattr(fc, name) is not None:
+            _number(fc, name, getattr(fc, name))
+    # Mach >= 1 is refused in a data file (_CONDITION), but a what-if copy may take it: the
+    # corrections that need a subsonic flow refuse it where they apply (derivatives.py)
+    if not _number(fc, "mach", fc.mach) > 0:
+        fail(f"must be > 0, got {fc.mach!r}", "mach")
+    if abs(_number(fc, "gamma0", fc.gamma0)) >= math.pi / 2:
+        fail("flight-path angle must be within +-90 deg", "gamma0")
+    if fc.thrust_law not in THRUST_LAWS:
+        fail(f"must be one of {', '.join(THRUST_LAWS)}, got {fc.thrust_law!r}", "thrust_law")
+    if fc.airplane_class not in (None, *AIRPLANE_CLASSES):
+        fail(f"must be one of {', '.join(AIRPLANE_CLASSES)}, got {fc.airplane_class!r}", "airplane_class")
+    if fc.flight_phase not in (None, *FLIGHT_PHASES):
+        fail(f"must be one of {', '.join(FLIGHT_PHASES)}, got {fc.flight_phase!r}", "flight_phase")
+    for name, value in fc.coefficients.items():
+        if name not in COEFFICIENTS:
+            fail(f"{name!r} is not a coefficient smallpert knows", f"coefficients.{name}")
+        _number(fc, f"coefficients.{name}", value)
+    cl_ad = fc.coefficients.get("CL_alphadot")
+    if cl_ad is not None and 1.0 + cl_ad / (2.0 * fc.mu0) <= 1e-6:
+        fail(f"1 - Z_wdot = 1 + C_L_alphadot/(2 mu0) <= 0 (mu0 = {fc.mu0:.4g}): the longitudinal "
+             "mass matrix is singular, no model can be formed (16.147e)", "coefficients.CL_alphadot")
+
+
+def condition_argument(fc, name: str = "fc") -> FlightCondition:
+    """``fc`` if it is a :class:`FlightCondition`, else an ArgumentTypeError naming ``name``."""
+    return instance(name, fc, FlightCondition, "a FlightCondition (from load_aircraft(...).condition(...))")
 
 
 @dataclass(frozen=True)
@@ -229,7 +287,27 @@ _PARSED: dict[tuple[str, str], tuple[str, "Aircraft"]] = {}
 
 
 def load_aircraft(name_or_path) -> Aircraft:
-    """Load and validate an aircraft file: a name under ``data/aircraft/`` or a path."""
+    """Load and validate an aircraft file: a name under ``data/aircraft/`` or a path.
+
+    Parameters
+    ----------
+    name_or_path : str or path-like
+        A name of :func:`aircraft_names` (``"b747"``) or the path of a TOML file.
+
+    Returns
+    -------
+    Aircraft
+        Its flight conditions by id (``.condition("2")``), every quantity in SI units.
+
+    Examples
+    --------
+    The B747 in condition 2 (Section 16.7.4 prints U0 = 85.07 m/s and m = 255753 kg):
+
+    >>> import smallpert as sp
+    >>> fc = sp.load_aircraft("b747").condition("2")
+    >>> round(fc.U0, 2), round(fc.m)
+    (85.07, 255753)
+    """
     path = resolve(name_or_path, data_dir() / "aircraft", what="aircraft")
     file = str(path)
     raw = read_toml(path, what="aircraft")
@@ -288,8 +366,6 @@ def _check_inertias(f: dict, where: Where) -> None:
 
 
 def _load_condition(top: dict, cid: str, raw, *, file: str, g: float, geometry: dict) -> FlightCondition:
-    from .atmosphere import isa
-
     where = Where(file, cid)
     f = read_table(raw, _CONDITION, where)
     coefficients = read_table(f["coefficients"], _COEFFICIENTS, where.inside("coefficients"), what="coefficient")

@@ -13,6 +13,7 @@ model's density against ``ambiance``.
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass
 
 from .errors import ModelError
@@ -44,9 +45,33 @@ def isa(altitude_m: float, *, geometric: bool = False) -> Atmosphere:
     geopotential heights in the ISA, and the ISA tables are given in geopotential height:
     that is the default. ``geometric=True`` takes a geometric height instead (what
     ``ambiance`` expects; the two differ by 0.1 % at 20 km).
-    """
-    import ambiance
 
+    Parameters
+    ----------
+    altitude_m : float
+        Altitude in metres, from -5000 to 80000.
+    geometric : bool
+        Whether ``altitude_m`` is a geometric height rather than a geopotential one.
+
+    Returns
+    -------
+    Atmosphere
+        Temperature (K), pressure (Pa), density (kg/m^3) and speed of sound (m/s).
+
+    Examples
+    --------
+    Sea level: the ISA's rho_0 = 1.225 kg/m^3 and a_0 = 340.29 m/s (the values the source
+    uses for the B747's condition 2, Section 16.7.4):
+
+    >>> import smallpert as sp
+    >>> atm = sp.isa(0.0)
+    >>> round(atm.density, 3), round(atm.speed_of_sound, 2)
+    (1.225, 340.29)
+    """
+    import ambiance  # ~0.2 s: only the callers pay
+
+    if isinstance(altitude_m, bool) or not isinstance(altitude_m, numbers.Real):
+        raise ModelError(f"altitude_m must be a number (metres), got {altitude_m!r}")
     if not (-5000.0 <= altitude_m <= 80000.0):
         raise ModelError(f"altitude {altitude_m} m is outside the ISA range -5000..80000 m")
     h = altitude_m if geometric else float(ambiance.Atmosphere.geop2geom_height(altitude_m)[0])

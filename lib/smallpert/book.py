@@ -20,6 +20,7 @@ import re
 from pathlib import Path
 from typing import Iterable, Sequence
 
+from .errors import ModelError
 from .paths import book_dir
 
 __all__ = ["Chapter", "ERRATA_COLUMNS", "MODE_WORDS", "Table", "errata_files", "mode_words",
@@ -73,7 +74,7 @@ class Table:
         self.rows = [[_fmt(v, digits) for v in row] for row in rows]
         for row in self.rows:
             if len(row) != len(self.headers):
-                raise ValueError(f"row {row} has {len(row)} cells, expected {len(self.headers)}")
+                raise ModelError(f"row {row} has {len(row)} cells, expected {len(self.headers)}")
         self.caption = caption
 
     def to_markdown(self) -> str:
@@ -105,7 +106,7 @@ class Chapter:
 
     def __init__(self, name: str):
         if not name or "/" in name:
-            raise ValueError(f"bad chapter name {name!r}")
+            raise ModelError(f"bad chapter name {name!r}")
         self.name = name
         self._errata: list[dict] = []
         from .plotting import style

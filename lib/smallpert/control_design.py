@@ -29,6 +29,7 @@ import numpy as np
 
 from .errors import ModelError
 from .modes import characteristics
+from .sweeps import affine_stack, batch_eigvals
 
 __all__ = [
     "single_loop", "single_loop_stack", "washout_loop", "oscillatory_pair", "pair_damping",
@@ -49,8 +50,6 @@ def single_loop(A, B, input_index: int, state_index: int, gain: float) -> np.nda
 def single_loop_stack(A, B, input_index: int, state_index: int, gains) -> np.ndarray:
     """The (N, n, n) stack of :func:`single_loop` matrices for N gains (affine in the gain,
     built by :func:`smallpert.sweeps.affine_stack`), ready for ``batch_eigvals``."""
-    from .sweeps import affine_stack
-
     return affine_stack(lambda k: single_loop(A, B, input_index, state_index, k), gains)
 
 
@@ -120,7 +119,7 @@ def gain_for_damping(zeta_of_gain, target: float, lo: float, hi: float, *, xtol:
 
     ``zeta_of_gain`` returns the damping ratio of the mode being designed; the bracket must
     contain a sign change of zeta(k) - target (ModelError otherwise, with both values)."""
-    from scipy.optimize import brentq
+    from scipy.optimize import brentq  # ~0.5 s: only the callers pay
 
     f = lambda k: zeta_of_gain(k) - target  # noqa: E731
     fa, fb = f(lo), f(hi)
@@ -138,7 +137,7 @@ def modal_feedback(A, B, input_index: int, eigenvalue: complex, zeta: float):
     A unchanged. Single input, so the gain is unique (python-control ``place``).
 
     Returns (K, closed-loop matrix A - b K, the new eigenvalue)."""
-    import control
+    import control  # ~2 s: only the callers pay
 
     A = np.asarray(A, dtype=float)
     b = np.asarray(B, dtype=float)[:, [input_index]]
@@ -157,7 +156,7 @@ def modal_feedback(A, B, input_index: int, eigenvalue: complex, zeta: float):
 def lqr(A, B, Q, R):
     """python-control ``lqr``: (K, S, E) with u = -K x minimising the integral of
     x^T Q x + u^T R u; S solves the algebraic Riccati equation, E the closed-loop poles."""
-    import control
+    import control  # ~2 s: only the callers pay
 
     K, S, E = control.lqr(np.asarray(A, float), np.asarray(B, float), np.asarray(Q, float), np.asarray(R, float))
     return np.asarray(K), np.asarray(S), np.asarray(E)
@@ -167,8 +166,6 @@ def lqr_locus(A, B, Q, R, weights):
     """Closed-loop eigenvalues (N, n) of the LQR with control weighting c R for each c of
     ``weights``: one ``lqr`` per c, then all spectra in one batched call, tracked into
     continuous branches (:func:`smallpert.sweeps.batch_eigvals`)."""
-    from .sweeps import batch_eigvals
-
     A = np.asarray(A, float)
     B = np.asarray(B, float)
     stack = np.array([A - B @ lqr(A, B, Q, c * np.asarray(R, float))[0] for c in weights])
@@ -185,7 +182,7 @@ def quadratic_costs(X, U, Q, R):
 def closed_loop_system(A_cl, states, name: str, K=None, inputs=None):
     """A python-control system of the free closed loop (no external input), every state an
     output; with K and inputs, the control u = -K x is an extra output. Always named."""
-    import control
+    import control  # ~2 s: only the callers pay
 
     A_cl = np.asarray(A_cl, float)
     n = A_cl.shape[0]

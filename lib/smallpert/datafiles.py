@@ -18,7 +18,7 @@ from pathlib import Path
 
 from .errors import DataError
 
-__all__ = ["read_toml", "resolve", "loaded_files", "record_listing", "MAX_BYTES"]
+__all__ = ["read_toml", "resolve", "loaded_files", "record_listing", "record_read", "MAX_BYTES"]
 
 MAX_BYTES = 1_000_000  # the largest data file is about 10 kB
 _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,63}")
@@ -84,6 +84,12 @@ def read_toml(path: Path, *, what: str, error=DataError) -> dict:
         raise error(f"not valid TOML ({exc})", file=shown) from None
     except RecursionError:
         raise error("arrays or tables nested too deeply to be data", file=shown) from None
+
+
+def record_read(path: Path) -> None:
+    """Note that this process read the package file ``path`` (e.g. an explorable's
+    JavaScript): the build re-executes the chapter when it changes."""
+    _LOADED.add(str(Path(path).resolve()))
 
 
 def record_listing(folder: Path) -> None:

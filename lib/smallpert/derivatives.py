@@ -11,8 +11,9 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
-from .data import THRUST_LAWS, FlightCondition
+from .aircraft import THRUST_LAWS, FlightCondition, condition_argument
 from .errors import ModelError
+from .validate import instance
 
 __all__ = [
     "LongitudinalDerivatives",
@@ -114,7 +115,32 @@ def longitudinal_derivatives(fc: FlightCondition, *, thrust_law: str | None = No
     ``compressibility`` chooses M0 * dC_L/dM in Z-hat_u: ``"data"`` takes the condition's
     ``CL_M`` (16.172), ``"prandtl_glauert"`` the estimate M0^2/(1-M0^2) C_L of 16.174-16.175
     (subsonic only).
+
+    Parameters
+    ----------
+    fc : FlightCondition
+        The reference condition.
+    thrust_law : str, optional
+        One of the laws of 16.79 (default: the aircraft's).
+    compressibility : {"data", "prandtl_glauert"}
+        Where M0 dC_L/dM comes from (16.172 or 16.174-16.175).
+
+    Returns
+    -------
+    LongitudinalDerivatives
+        The dimensional derivatives of Table 16.2 (hatted: per unit mass or inertia).
+
+    Examples
+    --------
+    The B747 in condition 2; Section 16.7.4 prints Z-hat_w = -0.6040, Z-hat_wdot = -0.0341
+    and M-hat_q = -0.4378:
+
+    >>> import smallpert as sp
+    >>> d = sp.longitudinal_derivatives(sp.load_aircraft("b747").condition("2"))
+    >>> round(d.Zw, 4), round(d.Zwdot, 4), round(d.Mq, 4)
+    (-0.604, -0.0341, -0.4378)
     """
+    fc = condition_argument(fc)
     law = thrust_law or fc.thrust_law
     if law not in THRUST_LAWS:
         raise ModelError(f"unknown thrust law {law!r}; known: {sorted(THRUST_LAWS)}")
@@ -209,7 +235,29 @@ class LateralDerivatives(_LateralSet):
 def lateral_derivatives(fc: FlightCondition) -> LateralDerivatives:
     """Table 16.10 for condition ``fc``. Coefficients the file omits among the side-force
     rate and aileron terms (``CY_p``, ``CY_r``, ``CY_da``) are taken as zero, as the source
-    does; every other one must be given."""
+    does; every other one must be given.
+
+    Parameters
+    ----------
+    fc : FlightCondition
+        The reference condition (with ``b``, ``Ixx``, ``Izz``, ``Ixz``).
+
+    Returns
+    -------
+    LateralDerivatives
+        The hatted derivatives of Table 16.10 (:func:`primed_lateral_derivatives` gives 16.236h).
+
+    Examples
+    --------
+    The B747 in condition 2; Section 16.8.4 prints L-hat_p = -1.099 1/s and
+    N-hat_beta = 0.3299 1/s^2:
+
+    >>> import smallpert as sp
+    >>> d = sp.lateral_derivatives(sp.load_aircraft("b747").condition("2"))
+    >>> round(d.Lp, 3), round(d.Nbeta, 4)
+    (-1.099, 0.3299)
+    """
+    fc = condition_argument(fc)
     b = fc.require("b")
     Ixx, Izz, Ixz = fc.require("Ixx"), fc.require("Izz"), fc.require("Ixz")
     c = fc.coefficient
@@ -262,6 +310,7 @@ def primed_lateral_derivatives(d: LateralDerivatives) -> PrimedLateralDerivative
     With I_xz = 0 the primed derivatives equal the hatted ones (i1 = i2 = 0)."""
     if isinstance(d, PrimedLateralDerivatives):
         return d
+    instance("d", d, LateralDerivatives, "LateralDerivatives (from lateral_derivatives(fc))")
     i1, i2 = inertia_ratios(d.Ixx, d.Izz, d.Ixz)
     out = {}
     for s in ("beta", "p", "r", "da", "dr"):

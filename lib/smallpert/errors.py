@@ -1,6 +1,8 @@
 """Exceptions with messages that name the file, the condition and the field.
 
-Every error smallpert raises on bad input is a :class:`SmallpertError` (and a ``ValueError``).
+Every error smallpert raises on bad input is a :class:`SmallpertError`: a ``ValueError``
+(:class:`DataError`, :class:`ModelError`, ...), a ``KeyError`` (:class:`UnknownNameError`) or a
+``TypeError`` (:class:`ArgumentTypeError`) as well, so that older ``except`` clauses still work.
 """
 
 
@@ -35,3 +37,17 @@ class ModelError(SmallpertError, ValueError):
 
 class ModeIdentificationError(SmallpertError, ValueError):
     """The eigenstructure does not match any mode pattern the classifier knows."""
+
+
+class UnknownNameError(SmallpertError, KeyError):
+    """A name (a coefficient, a requirement, a mode) that smallpert does not know. Also a
+    ``KeyError``, so that ``except KeyError`` written before it keeps working; its message
+    is printed as written (a bare ``KeyError`` would print its repr)."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
+
+
+class ArgumentTypeError(SmallpertError, TypeError):
+    """An argument of the wrong type (e.g. a number where a flight condition is expected);
+    the message names the argument."""

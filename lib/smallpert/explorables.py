@@ -25,16 +25,28 @@ byte-identical HTML.
 from __future__ import annotations
 
 import re
+from importlib import resources
 from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
+from .datafiles import record_read
 from .errors import ModelError
 from .sweeps import batch_eigvals
 
-__all__ = ["Explorable", "Response", "load", "root_locus", "matrix_2x2"]
+__all__ = ["Explorable", "FreeResponse", "load", "root_locus", "matrix_2x2"]
 
+def _js(name: str) -> str:
+    """The text of a package file under ``smallpert/js/``: the pages' JavaScript, kept as
+    files (linted and read as JavaScript) and inlined into each explorable at build time."""
+    path = resources.files(__package__) / "js" / name
+    record_read(path)
+    return path.read_text(encoding="utf-8")
+
+
+# Bokeh and scipy.linalg (about 0.5 s each) are imported inside the functions that use them:
+# importing this module stays cheap for a chapter without explorables.
 _ID = re.compile(r"\b(?:p\d{4,}|[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12})\b")
 
 
@@ -56,7 +68,7 @@ class Explorable:
 
 
 @dataclass(frozen=True)
-class Response:
+class FreeResponse:
     """The free response x(t) = e^{At} x0 (16.105) to show beside a root locus: ``outputs``
     maps a label to a state index, computed at every ``stride``-th grid point and shown for
     the one nearest to the slider (a step, not interpolated)."""
@@ -68,7 +80,7 @@ class Response:
     ylabel: str = ""
 
 
-def _free_responses(stack, r: Response) -> np.ndarray:
+def _free_responses(stack, r: FreeResponse) -> np.ndarray:
     """(K, n_out, len(t)) free responses, stepped exactly with Phi(dt) = e^{A dt} (16.105).
 
     The free part of :func:`smallpert.lti.convolution_response` (without its stack of
@@ -81,7 +93,7 @@ def _free_responses(stack, r: Response) -> np.ndarray:
     t = np.asarray(r.t, dtype=float)
     dt = float(t[1] - t[0]) if t.ndim == 1 and t.size >= 2 else 0.0
     if dt <= 0 or not np.allclose(np.diff(t), dt):
-        raise ModelError("Response.t must be an increasing, evenly spaced time grid")
+        raise ModelError("FreeResponse.t must be an increasing, evenly spaced time grid")
     rows = list(r.outputs.values())
     out = np.empty((len(stack), len(rows), t.size))
     for k, A in enumerate(stack):
@@ -127,75 +139,18 @@ def _embed(name: str, layout, ready) -> str:
 
 # The characteristics printed for each root with Im >= 0 (16.116-16.117, 16.203-16.204);
 # data-roots carries every root at full precision for the browser test.
-_TABLE_JS = """
-function fmt(x) { return (Math.abs(x) < 5e-13) ? "0" : x.toPrecision(4); }
-function table(re, im) {
-  let rows = "";
-  const order = [...re.keys()].filter(j => im[j] >= -1e-12).sort((a, b) => re[a] - re[b]);
-  for (const j of order) {
-    const s = re[j], w = Math.abs(im[j]), wn = Math.hypot(s, w);
-    const half = Math.abs(s) > 1e-12 ? fmt(Math.LN2 / Math.abs(s)) + (s < 0 ? " (t_1/2)" : " (t_2x)") : "-";
-    rows += `<tr><td>${fmt(s)}${w > 0 ? " &plusmn; " + fmt(w) + "j" : ""}</td>`
-          + `<td>${w > 0 ? fmt(-s / wn) : "-"}</td><td>${w > 0 ? fmt(wn) : "-"}</td>`
-          + `<td>${w > 0 ? fmt(2 * Math.PI / w) : "-"}</td><td>${half}</td></tr>`;
-  }
-  const all = re.map((r, j) => [r, im[j]]);
-  return `<table class='sp-roots' data-roots='${JSON.stringify(all)}'><tr>`
-       + "<th>root (1/s)</th><th>&zeta;</th><th>&omega;<sub>n</sub> (1/s)</th>"
-       + "<th>T (s)</th><th>time to half/double (s)</th></tr>" + rows + "</table>";
-}
-"""
+_TABLE_JS = _js("roots_table.js")
 
-_LOCUS_JS = _TABLE_JS + """
-const v = slider.value, x = grid.data.x, n = nroots, N = x.length;
-let k = 0;
-while (k < N - 2 && x[k + 1] <= v) k++;
-const t = Math.min(1, Math.max(0, (v - x[k]) / (x[k + 1] - x[k])));
-const re = [], im = [];
-for (let j = 0; j < n; j++) {
-  re.push((1 - t) * grid.data["re" + j][k] + t * grid.data["re" + j][k + 1]);
-  im.push((1 - t) * grid.data["im" + j][k] + t * grid.data["im" + j][k + 1]);
-}
-now.data = {re: re, im: im};
-cursor.location = v;
-const kk = t < 0.5 ? k : k + 1;
-const lev = levels.length ? `<p class='sp-level'>at the nearest grid point, ${label} = ${x[kk].toPrecision(4)}: ${levels[kk]}</p>` : "";
-div.text = `<b>${label} = ${v.toPrecision(4)}</b> (roots interpolated on the grid, error &le; ${err})`
-         + table(re, im) + lev + note;
-"""
+_LOCUS_JS = _TABLE_JS + _js("locus.js")
 
 
-_RESPONSE_JS = """
-const v = slider.value;
-let best = 0;
-for (let i = 1; i < x.length; i++) if (Math.abs(x[i] - v) < Math.abs(x[best] - v)) best = i;
-const data = {t: src.data.t};
-for (let o = 0; o < n_out; o++) data["y" + o] = Array.from(ys.slice((best * n_out + o) * nt, (best * n_out + o + 1) * nt));
-src.data = data;
-src.tags = [x[best]];
-title.text = `free response at the nearest precomputed grid point, ${label} = ${x[best].toPrecision(4)}`;
-"""
+_RESPONSE_JS = _js("response.js")
 
 
-def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *, parameter: str,
-               value: float | None = None, thresholds=(), note: str = "",
-               xlim=None, ylim=None, stack_of: Callable | None = None,
-               level: Callable[[np.ndarray], str] | None = None, response: Response | None = None) -> Explorable:
-    """The root locus of A(p) over the grid ``values`` with a slider for p.
-
-    Left: the tracked branches (lines) and the current roots (dots); right: the real part
-    of every root against p, the current p and the stability ``thresholds`` (a sequence of
-    (p, label), e.g. from :func:`smallpert.sweeps.find_thresholds`) marked. ``stack_of``
-    (values -> (N, n, n) stack, e.g. :func:`smallpert.sweeps.affine_stack`) replaces the
-    point-by-point build when the model allows it. ``level`` (A -> text, e.g. a
-    flying-quality level of :mod:`smallpert.flying_qualities`) is evaluated at every grid
-    point and shown for the grid point nearest to the slider (a step, not interpolated);
-    ``response`` adds the free response (:class:`Response`) below the root locus."""
-    from bokeh.layouts import column, row
-    from bokeh.models import ColumnDataSource, CustomJS, Div, Label, Slider, Span
-    from bokeh.plotting import figure
-
-    x = np.asarray(values, dtype=float)
+def _locus_family(name: str, A_of, x, parameter: str, stack_of, level):
+    """The precomputed family: the tracked roots on the grid ``x``, the stated error of
+    interpolating them (the largest distance to the roots at the quarter points of every
+    step), the matrices on the grid and the ``level`` text of each grid point."""
     if x.ndim != 1 or x.size < 3 or not np.all(np.diff(x) > 0):
         raise ModelError(f"explorable {name}: the grid must be increasing with at least 3 points")
     # the grid and its quarter points: linear interpolation errs most at the midpoints for
@@ -210,17 +165,14 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
     levels = [str(level(A)) for A in stack[0::4]] if level else []
     inner = w[:-1].reshape(x.size - 1, 4, -1)[:, 1:]
     interp = roots[:-1, None] + frac[1:, None] * (roots[1:] - roots[:-1])[:, None]
-    error = float(np.max(np.abs(inner - interp)))
-    err = f"{error:.1e} 1/s"
-    n = roots.shape[1]
-    data = {"x": x}
-    for j in range(n):
-        data[f"re{j}"], data[f"im{j}"] = roots[:, j].real.copy(), roots[:, j].imag.copy()
-    grid = ColumnDataSource(data)
-    v0 = float(x[len(x) // 2] if value is None else value)
-    k0 = int(np.argmin(np.abs(x - v0)))
-    v0 = float(x[k0])
-    now = ColumnDataSource({"re": list(roots[k0].real), "im": list(roots[k0].imag)})
+    return stack[0::4], roots, levels, float(np.max(np.abs(inner - interp)))
+
+
+def _locus_panels(grid, now, n: int, parameter: str, thresholds, xlim, ylim):
+    """The two plots: the roots in the complex plane (branches and current roots) and the
+    real parts against the parameter, with the stability thresholds marked."""
+    from bokeh.models import Label, Span
+    from bokeh.plotting import figure
 
     kw = dict(width=430, height=360, tools="pan,wheel_zoom,box_zoom,reset,save")
     loc = figure(title="roots", x_axis_label="Re (1/s)", y_axis_label="Im (1/s)", **kw)
@@ -241,6 +193,59 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
         sig.add_layout(Span(location=float(p), dimension="height", line_color="darkorange", line_dash="dashed"))
         sig.add_layout(Label(x=float(p), y=5, y_units="screen", text=f" {text}", text_font_size="9pt",
                              text_color="darkorange"))
+    return loc, sig
+
+
+def _response_panel(name: str, grid_stack, x, response: FreeResponse, slider, parameter: str):
+    """The free response at every ``response.stride``-th grid point, the plot that shows
+    the one nearest to the slider, and its callback."""
+    from bokeh.models import ColumnDataSource, CustomJS
+    from bokeh.plotting import figure
+
+    coarse = np.arange(0, x.size, response.stride)
+    ys = _free_responses(grid_stack[coarse], response)
+    src = ColumnDataSource({"t": np.asarray(response.t, dtype=float), **{f"y{o}": ys[0, o] for o in range(ys.shape[1])}},
+                           name=f"{name}-response")
+    fig = figure(title="free response at the nearest precomputed grid point", x_axis_label="t (s)",
+                 y_axis_label=response.ylabel, width=860, height=260, tools="pan,wheel_zoom,reset,save")
+    for o, label in enumerate(response.outputs):
+        fig.line("t", f"y{o}", source=src, legend_label=label, line_color=("steelblue", "seagreen", "crimson")[o % 3],
+                 line_width=2)
+    cb = CustomJS(args=dict(slider=slider, x=x[coarse], ys=ys.ravel(), src=src, n_out=ys.shape[1], nt=ys.shape[2],
+                            title=fig.title, label=parameter), code=_RESPONSE_JS)
+    return fig, cb
+
+
+def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *, parameter: str,
+               value: float | None = None, thresholds=(), note: str = "",
+               xlim=None, ylim=None, stack_of: Callable | None = None,
+               level: Callable[[np.ndarray], str] | None = None, response: FreeResponse | None = None) -> Explorable:
+    """The root locus of A(p) over the grid ``values`` with a slider for p.
+
+    Left: the tracked branches (lines) and the current roots (dots); right: the real part
+    of every root against p, the current p and the stability ``thresholds`` (a sequence of
+    (p, label), e.g. from :func:`smallpert.sweeps.find_thresholds`) marked. ``stack_of``
+    (values -> (N, n, n) stack, e.g. :func:`smallpert.sweeps.affine_stack`) replaces the
+    point-by-point build when the model allows it. ``level`` (A -> text, e.g. a
+    flying-quality level of :mod:`smallpert.flying_qualities`) is evaluated at every grid
+    point and shown for the grid point nearest to the slider (a step, not interpolated);
+    ``response`` adds the free response (:class:`FreeResponse`) below the root locus."""
+    from bokeh.layouts import column, row
+    from bokeh.models import ColumnDataSource, CustomJS, Div, Slider, Span
+
+    x = np.asarray(values, dtype=float)
+    grid_stack, roots, levels, error = _locus_family(name, A_of, x, parameter, stack_of, level)
+    err = f"{error:.1e} 1/s"
+    n = roots.shape[1]
+    data = {"x": x}
+    for j in range(n):
+        data[f"re{j}"], data[f"im{j}"] = roots[:, j].real.copy(), roots[:, j].imag.copy()
+    grid = ColumnDataSource(data)
+    v0 = float(x[len(x) // 2] if value is None else value)
+    k0 = int(np.argmin(np.abs(x - v0)))
+    v0 = float(x[k0])
+    now = ColumnDataSource({"re": list(roots[k0].real), "im": list(roots[k0].imag)})
+    loc, sig = _locus_panels(grid, now, n, parameter, thresholds, xlim, ylim)
     cursor = Span(location=v0, dimension="height", line_color="crimson")
     sig.add_layout(cursor)
     step = float(np.min(np.diff(x))) / 4
@@ -252,62 +257,14 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
     slider.js_on_change("value", cb)
     layout = column(slider, row(loc, sig), div)
     if response is not None:
-        coarse = np.arange(0, x.size, response.stride)
-        ys = _free_responses(stack[0::4][coarse], response)
-        src = ColumnDataSource({"t": np.asarray(response.t, dtype=float), **{f"y{o}": ys[0, o] for o in range(ys.shape[1])}},
-                               name=f"{name}-response")
-        fig = figure(title="free response at the nearest precomputed grid point", x_axis_label="t (s)",
-                     y_axis_label=response.ylabel, width=860, height=260, tools="pan,wheel_zoom,reset,save")
-        for o, label in enumerate(response.outputs):
-            fig.line("t", f"y{o}", source=src, legend_label=label, line_color=("steelblue", "seagreen", "crimson")[o % 3],
-                     line_width=2)
-        cb_r = CustomJS(args=dict(slider=slider, x=x[coarse], ys=ys.ravel(), src=src, n_out=ys.shape[1], nt=ys.shape[2],
-                                  title=fig.title, label=parameter), code=_RESPONSE_JS)
+        fig, cb_r = _response_panel(name, grid_stack, x, response, slider, parameter)
         slider.js_on_change("value", cb_r)
         layout = column(slider, row(loc, sig), fig, div)
         cb = [cb, cb_r]
     return Explorable(name, _embed(name, layout, cb), error, x, roots)
 
 
-_MATRIX_JS = _TABLE_JS + """
-const [a, b, c, d] = sliders.map(s => s.value);
-const tr = a + d, det = a * d - b * c, s = tr / 2, q2 = s * s - det;
-const q = Math.sqrt(Math.abs(q2));
-const re = q2 >= 0 ? [s - q, s + q] : [s, s], im = q2 >= 0 ? [0, 0] : [-q, q];
-const t = [], x1 = [], x2 = [];
-for (let i = 0; i <= 200; i++) {
-  const ti = tmax * i / 200;
-  let C, S;   // e^{At} = e^{st} [C I + S (A - sI)]
-  if (q2 > 1e-14) { C = Math.cosh(q * ti); S = Math.sinh(q * ti) / q; }
-  else if (q2 < -1e-14) { C = Math.cos(q * ti); S = Math.sin(q * ti) / q; }
-  else { C = 1; S = ti; }
-  const e = Math.exp(s * ti);
-  t.push(ti);
-  x1.push(e * (C * x0[0] + S * ((a - s) * x0[0] + b * x0[1])));
-  x2.push(e * (C * x0[1] + S * (c * x0[0] + (d - s) * x0[1])));
-}
-resp.data = {t: t, x1: x1, x2: x2};
-now.data = {re: re, im: im};
-let vecs = "";
-if (q2 >= 0) {
-  const xs = [], ys = [];
-  for (const lam of re) {   // (A - lam I) v = 0
-    let v = Math.abs(b) + Math.abs(lam - a) > Math.abs(c) + Math.abs(lam - d) ? [b, lam - a] : [lam - d, c];
-    const m = Math.hypot(v[0], v[1]) || 1;
-    v = [v[0] / m, v[1] / m];
-    xs.push([-3 * v[0], 3 * v[0]]); ys.push([-3 * v[1], 3 * v[1]]);
-    vecs += `<tr data-lambda="${lam}" data-v="${v[0]},${v[1]}"><td>${fmt(lam)}</td><td>(${fmt(v[0])}, ${fmt(v[1])})</td></tr>`;
-  }
-  eig.data = {xs: xs, ys: ys};
-} else {
-  eig.data = {xs: [], ys: []};
-  vecs = "<tr><td colspan='2'>complex pair: the eigenvectors are complex, the motion spirals</td></tr>";
-}
-const kind = q2 < 0 ? (s < 0 ? "stable focus" : s > 0 ? "unstable focus" : "centre")
-           : det < 0 ? "saddle (unstable)" : (s < 0 ? "stable node" : "unstable node");
-div.text = `<b>tr A = ${fmt(tr)}, det A = ${fmt(det)}: ${kind}</b>` + table(re, im)
-         + "<table class='sp-vectors'><tr><th>real eigenvalue</th><th>unit eigenvector</th></tr>" + vecs + "</table>";
-"""
+_MATRIX_JS = _TABLE_JS + _js("matrix_2x2.js")
 
 
 def matrix_2x2(name: str, A0, *, x0=(1.0, 0.0), t_max: float = 10.0, span: float = 2.0) -> Explorable:

@@ -34,9 +34,11 @@ import numpy as np
 
 from .aircraft import AIRPLANE_CLASSES, FLIGHT_PHASES
 from .datafiles import read_toml, resolve
-from .errors import DataError, ModelError
+from .errors import ArgumentTypeError, DataError, ModelError, UnknownNameError
+from .paths import data_dir
 from .provenance import read_provenance
 from .schema import Field, Where, read_table
+from .validate import instance
 
 __all__ = [
     "SpecError", "Limit", "Requirement", "Spec", "Assessment", "load_spec", "spec_dir",
@@ -100,8 +102,6 @@ class SpecError(DataError):
 
 
 def spec_dir() -> Path:
-    from .paths import data_dir
-
     return data_dir() / "specs"
 
 
@@ -150,10 +150,14 @@ class Spec:
     requirements: Mapping[str, Requirement] = field(repr=False)
 
     def __getitem__(self, name: str) -> Requirement:
-        return self.requirements[name]
+        try:
+            return self.requirements[name]
+        except (KeyError, TypeError):
+            raise UnknownNameError(f"{self.file}: no requirement {name!r}; the specification has: "
+                                   f"{', '.join(self.requirements)}") from None
 
     def limit(self, requirement: str, level: int, cls: str, category: str) -> Limit | None:
-        return self.requirements[requirement].row(level, _check_class(cls), _check_category(category))
+        return self[requirement].row(level, _check_class(cls), _check_category(category))
 
 
 def _check_class(cls: str) -> str:
@@ -201,7 +205,24 @@ def _parse_requirement(name, raw, *, file) -> Requirement:
 
 
 def load_spec(name_or_path="mil_f_8785c") -> Spec:
-    """Load and validate a specification file: a name under ``data/specs/`` or a path."""
+    """Load and validate a specification file: a name under ``data/specs/`` or a path.
+
+    Parameters
+    ----------
+    name_or_path : str or path-like
+        ``"mil_f_8785c"`` (the default) or the path of a specification TOML file.
+
+    Returns
+    -------
+    Spec
+        The requirements by name, each with its paragraph and limits by level.
+
+    Examples
+    --------
+    >>> import smallpert as sp
+    >>> sp.load_spec()["dutch_roll"].citation
+    '3.3.1.1, Table VI'
+    """
     path = resolve(name_or_path, spec_dir(), what="specification", error=SpecError)
     file = str(path)
     raw = read_toml(path, what="specification", error=SpecError)
@@ -217,50 +238,73 @@ def load_spec(name_or_path="mil_f_8785c") -> Spec:
 
 # --- evaluation ------------------------------------------------------------------------------
 
-def _meets(requirement: str, values: Mapping[str, float], m: Mapping[str, float | None]) -> bool:
-    """Whether measures ``m`` meet one row's limits. Measures: zeta, omega_n, tau, t_double
-    (None for a non-divergent mode), stable (bool)."""
+def _within(x, values, low: str, high: str) -> bool:
+    return values.get(low, -math.inf) <= x <= values.get(high, math.inf)
+
+
+def _meets_short_period(values, m) -> bool:
+    z = m.get("zeta")
+    return bool(m.get("stable", True)) and z is not None and _within(z, values, "zeta_min", "zeta_max")
+
+
+def _meets_short_period_frequency(values, m) -> bool:
+    cap = m.get("cap")
+    return bool(m.get("stable", True)) and cap is not None and _within(cap, values, "cap_min", "cap_max")
+
+
+def _meets_phugoid(values, m) -> bool:
     stable = m.get("stable", True)
-    if requirement == "short_period":
+    if "zeta_min" in values:
         z = m.get("zeta")
-        if not stable or z is None:
+        if z is None:  # two real roots: overdamped if stable, otherwise a divergence
+            z = math.inf if stable else -math.inf
+        if z < values["zeta_min"]:
             return False
-        return z >= values.get("zeta_min", -math.inf) and z <= values.get("zeta_max", math.inf)
-    if requirement == "short_period_frequency":
-        cap = m.get("cap")
-        if not stable or cap is None:
-            return False
-        return values.get("cap_min", -math.inf) <= cap <= values.get("cap_max", math.inf)
-    if requirement == "phugoid":
-        if "zeta_min" in values:
-            z = m.get("zeta")
-            if z is None:  # two real roots: overdamped if stable, otherwise a divergence
-                z = math.inf if stable else -math.inf
-            if z < values["zeta_min"]:
-                return False
-        if "t_double_min" in values and not stable:
-            t2 = m.get("t_double")
-            if t2 is None or t2 < values["t_double_min"]:
-                return False
-        return True
-    if requirement in ("dutch_roll", "roll_spiral"):
-        z, wn = m.get("zeta"), m.get("omega_n")
-        if z is None or wn is None:
-            return False
-        if z < values.get("zeta_min", -math.inf):
-            return False
-        if z * wn < values.get("zeta_omega_min", -math.inf):
-            return False
-        return wn >= values.get("omega_n_min", -math.inf)
-    if requirement == "roll_mode":
-        tau = m.get("tau")
-        return bool(stable) and tau is not None and tau <= values["tau_max"]
-    if requirement == "spiral":
-        if stable:
-            return True
+    if "t_double_min" in values and not stable:
         t2 = m.get("t_double")
         return t2 is not None and t2 >= values["t_double_min"]
-    raise KeyError(requirement)
+    return True
+
+
+def _meets_lateral_oscillation(values, m) -> bool:
+    z, wn = m.get("zeta"), m.get("omega_n")
+    if z is None or wn is None:
+        return False
+    return (z >= values.get("zeta_min", -math.inf) and z * wn >= values.get("zeta_omega_min", -math.inf)
+            and wn >= values.get("omega_n_min", -math.inf))
+
+
+def _meets_roll_mode(values, m) -> bool:
+    tau = m.get("tau")
+    return bool(m.get("stable", True)) and tau is not None and tau <= values["tau_max"]
+
+
+def _meets_spiral(values, m) -> bool:
+    if m.get("stable", True):
+        return True
+    t2 = m.get("t_double")
+    return t2 is not None and t2 >= values["t_double_min"]
+
+
+# requirement -> whether measures m meet one row's limits. Measures: zeta, omega_n, tau,
+# t_double (None for a non-divergent mode), cap, stable (bool).
+_MEETS = MappingProxyType({
+    "short_period": _meets_short_period,
+    "short_period_frequency": _meets_short_period_frequency,
+    "phugoid": _meets_phugoid,
+    "dutch_roll": _meets_lateral_oscillation,
+    "roll_spiral": _meets_lateral_oscillation,
+    "roll_mode": _meets_roll_mode,
+    "spiral": _meets_spiral,
+})
+
+
+def _meets(requirement: str, values: Mapping[str, float], m: Mapping[str, float | None]) -> bool:
+    """Whether measures ``m`` meet one row's limits of ``requirement`` (dispatched by :data:`_MEETS`)."""
+    check = _MEETS.get(requirement)
+    if check is None:
+        raise UnknownNameError(f"no evaluation rule for requirement {requirement!r}; known: {', '.join(_MEETS)}")
+    return check(values, m)
 
 
 @dataclass(frozen=True)
@@ -325,6 +369,41 @@ def assess_mode(spec: Spec, mode, cls: str, category: str) -> Assessment | None:
 
 
 def assess_modes(spec: Spec, modes, cls: str, category: str) -> list[Assessment]:
+    """The flying-quality levels of the identified modes against a specification.
+
+    Parameters
+    ----------
+    spec : Spec
+        The specification (:func:`load_spec`, MIL-F-8785C by default).
+    modes : iterable of Mode
+        Identified modes (e.g. ``longitudinal_analysis(fc).modes``); modes no requirement
+        covers (``range``, ``heading`` ...) are skipped.
+    cls : str
+        Airplane class of 8785C 3.1.1 (``"I"``, ``"II-C"``, ``"II-L"``, ``"III"``, ``"IV"``).
+    category : str
+        Flight-phase category of 8785C 3.1.11.2 (``"A"``, ``"B"``, ``"C"``).
+
+    Returns
+    -------
+    list of Assessment
+        One per covered mode: the best level (1, 2, 3) whose limits the mode meets.
+
+    Examples
+    --------
+    The B747 (class III) in category B: its Dutch roll (zeta = 0.1078, omega_n = 0.7477 rad/s,
+    16.250) has zeta omega_n = 0.081 rad/s, below the 0.15 of level 1 in 8785C 3.3.1.1
+    (Table VI) and above the 0.05 of level 2:
+
+    >>> import smallpert as sp
+    >>> an = sp.lateral_analysis(sp.load_aircraft("b747").condition("2"))
+    >>> {a.mode: a.level for a in sp.assess_modes(sp.load_spec(), an.modes, "III", "B")}["dutch_roll"]
+    2
+    """
+    instance("spec", spec, Spec, "a Spec (from load_spec())")
+    try:
+        modes = list(modes)
+    except TypeError:
+        raise ArgumentTypeError(f"modes must be an iterable of Mode, got {type(modes).__name__}") from None
     return [a for a in (assess_mode(spec, m, cls, category) for m in modes) if a is not None]
 
 

@@ -82,7 +82,7 @@ def convolution_response(A, B, t, u, x0=None) -> np.ndarray:
     """The forced response 16.108, x(t) = e^{At} x0 + int_0^t e^{A(t - tau)} B u(tau) dtau,
     with the convolution integral evaluated by the trapezoidal rule on the uniform grid
     ``t``; ``u`` has shape (n_inputs, len(t)). Returns X of shape (n_states, len(t))."""
-    from scipy.linalg import expm
+    from scipy.linalg import expm  # ~0.5 s: only the callers pay
 
     A, B = np.asarray(A, dtype=float), np.asarray(B, dtype=float)
     t = np.asarray(t, dtype=float)
@@ -112,7 +112,7 @@ def convolution_response(A, B, t, u, x0=None) -> np.ndarray:
 def resolvent_adjugate(A, digits: int = 12):
     """Adj(sI - A) and |sI - A| (16.111-16.112) with sympy, for a small numeric A whose
     entries are rounded to ``digits`` significant digits and made exact rationals."""
-    import sympy as sp
+    import sympy as sp  # ~0.5 s: only the callers pay
 
     s = sp.Symbol("s")
     A = np.asarray(A, dtype=float)

@@ -11,8 +11,9 @@ import math
 
 import numpy as np
 
-from .derivatives import LongitudinalDerivatives, PrimedLateralDerivatives, primed_lateral_derivatives
-from .validate import choice
+from .derivatives import (LateralDerivatives, LongitudinalDerivatives, PrimedLateralDerivatives,
+                          primed_lateral_derivatives)
+from .validate import choice, instance
 
 __all__ = [
     "LON_STATES", "LON_STATES_6", "LON_INPUTS",
@@ -79,6 +80,7 @@ def longitudinal_matrices(d: LongitudinalDerivatives, form: str = "exact"):
     ``form="exact"`` is 16.147b-c, ``form="simplified"`` is 16.195 (Z_q + U0 ~ U0,
     1 - Z_wdot ~ 1, 16.194).
     """
+    instance("d", d, LongitudinalDerivatives, "LongitudinalDerivatives (from longitudinal_derivatives(fc))")
     choice("form", form, ("exact", "simplified"))
     C, S = math.cos(d.gamma0), math.sin(d.gamma0)
     g, U0 = d.g, d.U0
@@ -106,8 +108,33 @@ def longitudinal_matrices(d: LongitudinalDerivatives, form: str = "exact"):
 def longitudinal_system(d: LongitudinalDerivatives, form: str = "exact", name: str = "lon"):
     """The 4-state longitudinal model as a python-control ``StateSpace`` with every state
     as an output. A ``name`` is always given: python-control's default ``sys[N]`` depends
-    on how many systems were made before, which would make notebook outputs unstable."""
-    import control
+    on how many systems were made before, which would make notebook outputs unstable.
+
+    Parameters
+    ----------
+    d : LongitudinalDerivatives
+        From :func:`~smallpert.derivatives.longitudinal_derivatives`.
+    form : {"exact", "simplified"}
+        16.147b-c or 16.195.
+    name : str
+        The system's name.
+
+    Returns
+    -------
+    control.StateSpace
+        States (u, w, q, theta), inputs (delta_T, delta_e), outputs = states.
+
+    Examples
+    --------
+    Its poles are the roots of the characteristic polynomial 16.198, which the source
+    prints as s^4 + 1.1065 s^3 + 0.7992 s^2 + 0.0225 s + 0.0140:
+
+    >>> import numpy as np, smallpert as sp
+    >>> sys = sp.longitudinal_system(sp.longitudinal_derivatives(sp.load_aircraft("b747").condition("2")))
+    >>> np.round(np.poly(sys.poles()), 4).tolist()
+    [1.0, 1.1065, 0.7992, 0.0225, 0.014]
+    """
+    import control  # ~2 s: only the callers pay
 
     A, B = longitudinal_matrices(d, form)
     return control.ss(A, B, np.eye(4), np.zeros((4, 2)), name=name,
@@ -205,6 +232,7 @@ def lateral_hybrid(d, m: float = 1.0, W0: float = 0.0):
     S/(Q0 C) in the phi row where the linearized gimbal equation gives Q0 S/C; with Q0 = 0
     both vanish.
     """
+    instance("d", d, (LateralDerivatives, PrimedLateralDerivatives), "lateral derivatives (from lateral_derivatives(fc))")
     h = d.hatted if isinstance(d, PrimedLateralDerivatives) else d
     Ixx, Izz, Ixz = h.Ixx, h.Izz, h.Ixz
     U0, g = h.U0, h.g
@@ -250,8 +278,33 @@ def lateral_matrices_6(d):
 def lateral_system(d, order: str = "r,beta,p,phi", name: str = "lat"):
     """The lateral-directional model as a python-control ``StateSpace`` with every state as
     an output. ``order`` is one of the 4-state orders of :func:`lateral_matrices` or
-    ``"6"`` for 16.242. An explicit ``name`` keeps notebook outputs reproducible."""
-    import control
+    ``"6"`` for 16.242. An explicit ``name`` keeps notebook outputs reproducible.
+
+    Parameters
+    ----------
+    d : LateralDerivatives or PrimedLateralDerivatives
+        From :func:`~smallpert.derivatives.lateral_derivatives`.
+    order : {"r,beta,p,phi", "v,p,r,phi", "6"}
+        16.244b, 16.243 or 16.242.
+    name : str
+        The system's name.
+
+    Returns
+    -------
+    control.StateSpace
+        Inputs (delta_a, delta_r), outputs = states.
+
+    Examples
+    --------
+    Its poles are the roots of 16.249 (roll -1.2306, spiral -0.0464, Dutch roll
+    -0.0806 +- 0.7433j, as printed):
+
+    >>> import numpy as np, smallpert as sp
+    >>> sys = sp.lateral_system(sp.lateral_derivatives(sp.load_aircraft("b747").condition("2")))
+    >>> np.round(np.sort_complex(sys.poles()), 3).tolist()
+    [(-1.231+0j), (-0.081-0.743j), (-0.081+0.743j), (-0.046+0j)]
+    """
+    import control  # ~2 s: only the callers pay
 
     if order == "6":
         A, B = lateral_matrices_6(d)

@@ -18,15 +18,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
-from .errors import ModeIdentificationError, ModelError
+from .errors import ArgumentTypeError, ModeIdentificationError, ModelError, UnknownNameError
+from .models import LAT_ORDERS, lateral_transform
 from .validate import choice, square_matrix
 
 __all__ = [
-    "Mode", "characteristics", "eig_sorted", "longitudinal_modes", "modes_by_name",
+    "Mode", "ModeSet", "characteristics", "eig_sorted", "longitudinal_modes", "modes_by_name",
     "normalized_eigenvector", "real_block_form", "LN2", "lateral_modes", "mode_real_part",
+    "speed_share", "sideslip_share", "roll_rate_share",
 ]
 
 LN2 = math.log(2.0)
@@ -79,6 +82,74 @@ class Mode:
         }
 
 
+class ModeSet(tuple):
+    """The identified modes of one analysis, in order, reachable by name.
+
+    A tuple of :class:`Mode` (iterate, ``len``, ``modes[0]``) that also answers
+    ``modes["short_period"]``, ``modes.short_period``, ``"phugoid" in modes`` and
+    ``modes.names``; an unknown name raises :class:`~smallpert.errors.UnknownNameError`
+    listing the names there are.
+
+    Examples
+    --------
+    >>> import smallpert as sp
+    >>> modes = sp.longitudinal_analysis(sp.load_aircraft("b747").condition("2")).modes
+    >>> modes.names
+    ('short_period', 'phugoid')
+    >>> modes["phugoid"] is modes.phugoid, "phugoid_real" in modes
+    (True, False)
+    """
+
+    __slots__ = ()
+
+    def __new__(cls, modes=()):
+        modes = tuple(modes)
+        for m in modes:
+            if not isinstance(m, Mode):
+                raise ArgumentTypeError(f"modes must be Mode objects, got {type(m).__name__}")
+        names = [m.name for m in modes]
+        if len(set(names)) != len(names):
+            raise ModelError(f"modes must have distinct names, got {names}")
+        return super().__new__(cls, modes)
+
+    @property
+    def names(self) -> tuple:
+        return tuple(m.name for m in self)
+
+    def __getitem__(self, key):
+        if isinstance(key, str):
+            for m in self:
+                if m.name == key:
+                    return m
+            raise UnknownNameError(f"no mode named {key!r}; the modes are: {', '.join(self.names)}")
+        item = super().__getitem__(key)
+        return ModeSet(item) if isinstance(key, slice) else item
+
+    def __getattr__(self, name: str):
+        if name.startswith("_"):
+            raise AttributeError(name)
+        try:
+            return self[name]
+        except UnknownNameError as exc:
+            raise AttributeError(str(exc)) from None
+
+    def __contains__(self, item) -> bool:
+        return item in self.names if isinstance(item, str) else super().__contains__(item)
+
+    def get(self, name: str, default=None):
+        """The mode ``name``, or ``default`` if there is none (as ``dict.get``)."""
+        return self[name] if name in self.names else default
+
+    def __add__(self, other):
+        return ModeSet(tuple(self) + tuple(other))
+
+    def __dir__(self):
+        return sorted({*super().__dir__(), *self.names})
+
+    def __repr__(self) -> str:
+        return f"ModeSet({', '.join(self.names)})"
+
+
 def characteristics(eigenvalues) -> dict:
     """zeta, omega_n, period, t_half, t_double, n_half, n_double of a mode.
 
@@ -90,8 +161,32 @@ def characteristics(eigenvalues) -> dict:
     - two real roots (a degenerated oscillation): the quadratic factor
       s^2 - (l1 + l2) s + l1 l2 gives omega_n = sqrt(l1 l2), zeta = -(l1 + l2)/(2 omega_n)
       when l1 l2 > 0; t_1/2 or t_2x from the least stable root.
+
+    The one place smallpert computes these: :class:`Mode` stores them,
+    :func:`smallpert.control_design.pair_damping` and the approximations call this.
+
+    Parameters
+    ----------
+    eigenvalues : sequence of complex
+        One real root, a complex pair (upper eigenvalue first), or two real roots.
+
+    Returns
+    -------
+    dict
+        ``zeta``, ``omega_n`` (rad/s), ``period``, ``t_half``, ``t_double`` (s), ``n_half``,
+        ``n_double``; ``None`` where a figure does not apply.
+
+    Examples
+    --------
+    The short-period roots of the B747 in condition 2 as printed (16.199,
+    -0.5515 +- 0.6879j) give back the printed zeta = 0.6255, omega_n = 0.8816 rad/s and
+    T = 9.13 s (16.203a-c), within the rounding of the printed roots:
+
+    >>> c = characteristics((-0.5515 + 0.6879j, -0.5515 - 0.6879j))
+    >>> round(c["zeta"], 4), round(c["omega_n"], 4), round(c["period"], 2)
+    (0.6255, 0.8817, 9.13)
     """
-    evs = [complex(e) for e in eigenvalues]
+    evs = _eigenvalues_argument(eigenvalues)
     out = dict(zeta=None, omega_n=None, period=None, t_half=None, t_double=None, n_half=None, n_double=None)
     sigma_max = max(e.real for e in evs)
     if sigma_max < 0:
@@ -122,6 +217,17 @@ def characteristics(eigenvalues) -> dict:
     else:
         raise ModelError("a mode has one real root or two roots")
     return out
+
+
+def _eigenvalues_argument(eigenvalues) -> list[complex]:
+    """One real root or two roots, as complex numbers; ModelError naming ``eigenvalues`` otherwise."""
+    try:
+        evs = [complex(e) for e in eigenvalues]
+    except (TypeError, ValueError):
+        raise ModelError(f"eigenvalues must be one or two numbers, got {eigenvalues!r}") from None
+    if len(evs) not in (1, 2) or not all(np.isfinite(e) for e in evs):
+        raise ModelError(f"eigenvalues must be one real root or two finite roots, got {eigenvalues!r}")
+    return evs
 
 
 def eig_sorted(A):
@@ -170,73 +276,149 @@ def _describe(w) -> str:
     return ", ".join(f"{complex(e).real:.4g}{complex(e).imag:+.4g}j" for e in w)
 
 
-def longitudinal_modes(A, U0: float, cbar: float) -> list[Mode]:
-    """Identify the longitudinal modes of A (4x4, state u, w, q, theta of 16.147a; or 6x6,
-    state u, w, q, x_E, z_E, theta of 16.144).
+class _Group(NamedTuple):
+    """One real root or one complex pair (upper eigenvalue first) with its eigenvector
+    columns and a structure measure ``share`` of its (first) eigenvector."""
 
-    Returns the modes ordered short period, phugoid (then range, height). Raises
-    :class:`ModeIdentificationError` for an eigenstructure it does not recognise (e.g. the
-    'third oscillatory mode' of a statically unstable aircraft, Figure 16.20).
-    """
+    eigenvalues: tuple
+    vectors: np.ndarray
+    share: float
+
+
+def _mode_of(name: str, groups) -> Mode:
+    """The mode ``name`` made of one group, or of several real roots (ascending real part)."""
+    groups = list(groups)
+    if len(groups) == 1:
+        return _make_mode(name, groups[0].eigenvalues, groups[0].vectors)
+    groups.sort(key=lambda g: g.eigenvalues[0].real)
+    return _make_mode(name, tuple(g.eigenvalues[0] for g in groups), np.hstack([g.vectors for g in groups]))
+
+
+def _navigation_split(A, keep, nav, names, why: str, driven=()):
+    """A 6-state A whose navigation states ``nav`` (x_E, z_E of 16.144; y_E, psi of 16.242)
+    never feed back (their columns are zero, except the entries ``driven``, (row, column)
+    pairs, of one navigation state driving another): the 4-state block ``keep`` and one mode
+    per navigation state (eigenvalue 0, eigenvector along that state)."""
+    feedback = A[:, list(nav)].copy()
+    for row, col in driven:
+        feedback[row, list(nav).index(col)] = 0.0
+    if np.any(feedback != 0):
+        raise ModeIdentificationError(why)
+    extra = []
+    for name, k in zip(names, nav, strict=True):
+        e = np.zeros((6, 1))
+        e[k, 0] = 1.0
+        extra.append(_make_mode(name, (0.0,), e))
+    return A[np.ix_(keep, keep)], extra
+
+
+def _positive(name: str, value) -> float:
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ModelError(f"{name} must be a positive number, got {value!r}") from None
+    if not (math.isfinite(x) and x > 0):
+        raise ModelError(f"{name} must be a positive number, got {value!r}")
+    return x
+
+
+def _finite_A(A) -> np.ndarray:
     A = square_matrix("A", A, (4, 6), finite=False)
     if not np.all(np.isfinite(A)):
         raise ModeIdentificationError("A has non-finite entries")
-    w, V = eig_sorted(A)
-    extra = []
+    return A
+
+
+# --- longitudinal: classified by (number of complex pairs, number of real roots) -----------
+
+def _lon_two_pairs(pairs, reals, w):
+    sp, ph = sorted(pairs, key=lambda g: g.share)
+    if ph.share - sp.share < 0.05:
+        raise ModeIdentificationError(
+            f"two oscillatory pairs with the same speed/incidence content ({_describe(w)}): "
+            "cannot tell the phugoid from the short period")
+    return [_mode_of("short_period", [sp]), _mode_of("phugoid", [ph])]
+
+
+def _lon_pair_two_reals(pairs, reals, w):
+    pair, shares = pairs[0], [g.share for g in reals]
+    if pair.share < min(shares):
+        return [_mode_of("short_period", [pair]), _mode_of("phugoid_real", reals)]
+    if pair.share > max(shares):
+        return [_mode_of("short_period_real", reals), _mode_of("phugoid", [pair])]
+    raise ModeIdentificationError(
+        f"an oscillatory pair between two real roots in speed/incidence content "
+        f"({_describe(w)}): not a short-period/phugoid structure (a 'third oscillatory mode'?)")
+
+
+def _lon_four_reals(pairs, reals, w):
+    by_share = sorted(reals, key=lambda g: g.share)
+    return [_mode_of("short_period_real", by_share[:2]), _mode_of("phugoid_real", by_share[2:])]
+
+
+_LON_STRUCTURES = {(2, 0): _lon_two_pairs, (1, 2): _lon_pair_two_reals, (0, 4): _lon_four_reals}
+
+
+def speed_share(vector, U0: float, cbar: float) -> float:
+    """Speed share |u| / (|u| + |w|) of a longitudinal eigenvector (u, w, q, theta), read
+    in the scaled state (u/U0, w/U0, q cbar/2U0, theta) of 16.208: large for the phugoid,
+    small for the short period."""
+    x = np.abs(np.array([1.0 / U0, 1.0 / U0, cbar / (2.0 * U0), 1.0]) * np.asarray(vector))
+    return _ratio(x[0], x[1])
+
+
+def longitudinal_modes(A, U0: float, cbar: float) -> list[Mode]:
+    """Identify the longitudinal modes of A by the structure of its eigenvectors.
+
+    Parameters
+    ----------
+    A : array_like
+        4x4 in the state (u, w, q, theta) of 16.147a, or 6x6 in the state
+        (u, w, q, x_E, z_E, theta) of 16.144.
+    U0 : float
+        Reference airspeed (m/s), > 0.
+    cbar : float
+        Mean aerodynamic chord (m), > 0.
+
+    Returns
+    -------
+    list of Mode
+        Short period, phugoid (or their ``_real`` forms), then ``range`` and ``height``
+        for a 6x6 A.
+
+    Raises
+    ------
+    ModeIdentificationError
+        For an eigenstructure it does not recognise (e.g. the 'third oscillatory mode' of
+        a statically unstable aircraft, Figure 16.20).
+
+    Examples
+    --------
+    A short-period pair at -1 +- 1j (mostly w) and a phugoid at -0.01 +- 0.1j (mostly u):
+
+    >>> import numpy as np
+    >>> A = np.array([[-0.01, 0.0, 0.0, -0.1], [0.0, -1.0, 1.0, 0.0],
+    ...               [0.0, -1.0, -1.0, 0.0], [0.1, 0.0, 0.0, -0.01]])
+    >>> [m.name for m in longitudinal_modes(A, U0=100.0, cbar=5.0)]
+    ['short_period', 'phugoid']
+    """
+    A = _finite_A(A)
+    U0, cbar = _positive("U0", U0), _positive("cbar", cbar)
+    A6, extra = None, []
     if A.shape == (6, 6):
-        # range and height (16.131-16.133): x_E and z_E never feed back, so their columns are
-        # zero and e_4, e_5 are eigenvectors of the eigenvalue 0.
-        if np.any(A[:, 3] != 0) or np.any(A[:, 4] != 0):
-            raise ModeIdentificationError("6-state A with x_E or z_E feeding back: not the 16.144 structure")
-        for name, k in (("range", 3), ("height", 4)):
-            e = np.zeros((6, 1))
-            e[k, 0] = 1.0
-            extra.append(_make_mode(name, (0.0,), e))
-        keep = [0, 1, 2, 5]
-        w, V = eig_sorted(A[np.ix_(keep, keep)])
-    T = np.array([1.0 / U0, 1.0 / U0, cbar / (2.0 * U0), 1.0])
-    groups = _group(w, V)
-
-    def speed_share(vectors):
-        x = np.abs(T * vectors[:, 0])
-        return x[0] / (x[0] + x[1]) if x[0] + x[1] > 0 else 0.0
-
-    complex_groups = [g for g in groups if len(g[0]) == 2]
-    real_groups = [g for g in groups if len(g[0]) == 1]
-    d = {id(g): speed_share(g[1]) for g in groups}
-    modes: list[Mode] = []
-    if len(complex_groups) == 2:
-        sp, ph = sorted(complex_groups, key=lambda g: d[id(g)])
-        if d[id(ph)] - d[id(sp)] < 0.05:
-            raise ModeIdentificationError(
-                f"two oscillatory pairs with the same speed/incidence content ({_describe(w)}): "
-                "cannot tell the phugoid from the short period")
-        modes = [_make_mode("short_period", *sp), _make_mode("phugoid", *ph)]
-    elif len(complex_groups) == 1 and len(real_groups) == 2:
-        pair = complex_groups[0]
-        reals = sorted(real_groups, key=lambda g: g[0][0].real)
-        r_ev = tuple(g[0][0] for g in reals)
-        r_vec = np.hstack([g[1] for g in reals])
-        dp, dr = d[id(pair)], [d[id(g)] for g in reals]
-        if dp < min(dr):
-            modes = [_make_mode("short_period", *pair), _make_mode("phugoid_real", r_ev, r_vec)]
-        elif dp > max(dr):
-            modes = [_make_mode("short_period_real", r_ev, r_vec), _make_mode("phugoid", *pair)]
-        else:
-            raise ModeIdentificationError(
-                f"an oscillatory pair between two real roots in speed/incidence content "
-                f"({_describe(w)}): not a short-period/phugoid structure (a 'third oscillatory mode'?)")
-    elif len(real_groups) == 4:
-        reals = sorted(real_groups, key=lambda g: d[id(g)])
-        sp, ph = reals[:2], reals[2:]
-        for name, pair in (("short_period_real", sp), ("phugoid_real", ph)):
-            pair = sorted(pair, key=lambda g: g[0][0].real)
-            modes.append(_make_mode(name, tuple(g[0][0] for g in pair), np.hstack([g[1] for g in pair])))
-    else:
+        A6, (A, extra) = A, _navigation_split(A, [0, 1, 2, 5], (3, 4), ("range", "height"),
+                                              "6-state A with x_E or z_E feeding back: not the 16.144 structure")
+    w, V = eig_sorted(A)
+    groups = [_Group(ev, vec, speed_share(vec[:, 0], U0, cbar)) for ev, vec in _group(w, V)]
+    pairs = [g for g in groups if len(g.eigenvalues) == 2]
+    reals = [g for g in groups if len(g.eigenvalues) == 1]
+    classify = _LON_STRUCTURES.get((len(pairs), len(reals)))
+    if classify is None:
         raise ModeIdentificationError(f"unrecognised longitudinal eigenstructure: {_describe(w)}")
-    if extra:
+    modes = classify(pairs, reals, w)
+    if A6 is not None:
         # re-embed the 4-state eigenvectors into the 6-state space (x_E, z_E rows from A)
-        modes = [_embed6(A, m, [0, 1, 2, 5], (3, 4)) for m in modes] + extra
+        modes = [_embed6(A6, m, [0, 1, 2, 5], (3, 4)) for m in modes] + extra
     return modes
 
 
@@ -258,6 +440,7 @@ def _embed6(A6, mode: Mode, keep, rest) -> Mode:
 
 
 def modes_by_name(modes) -> dict[str, Mode]:
+    """The modes as a dict by name (a :class:`ModeSet` answers ``modes[name]`` itself)."""
     return {m.name: m for m in modes}
 
 
@@ -307,22 +490,29 @@ def _ratio(a: float, b: float) -> float:
     return a / s if s > 0 else 0.0
 
 
-def _lateral_shares(vec_rbpp) -> tuple[float, float]:
-    """Structure measures of one eigenvector in the (r, beta, p, phi) state of 16.244a:
-
-    - sideslip share |beta| / (|beta| + |phi|): large for the Dutch roll (a yaw/sideslip
-      oscillation), small for the roll and spiral modes, whose motion is mostly bank;
-    - roll-rate share |p| / (|p| + |r|): near 1 for the roll mode (almost pure rolling),
-      small for the spiral mode (a slow turn in which the yaw rate dominates).
-    """
+def sideslip_share(vec_rbpp) -> float:
+    """Sideslip share |beta| / (|beta| + |phi|) of a lateral eigenvector in the
+    (r, beta, p, phi) state of 16.244a: large for the Dutch roll (a yaw/sideslip
+    oscillation), small for the roll and spiral modes, whose motion is mostly bank."""
     a = np.abs(np.asarray(vec_rbpp))
-    return _ratio(a[1], a[3]), _ratio(a[2], a[0])
+    return _ratio(a[1], a[3])
+
+
+def roll_rate_share(vec_rbpp) -> float:
+    """Roll-rate share |p| / (|p| + |r|) of a lateral eigenvector (r, beta, p, phi): near 1
+    for the roll mode (almost pure rolling), small for the spiral mode (a slow turn in which
+    the yaw rate dominates)."""
+    a = np.abs(np.asarray(vec_rbpp))
+    return _ratio(a[2], a[0])
+
+
+def _lateral_shares(vec_rbpp) -> tuple[float, float]:
+    """(sideslip share, roll-rate share) of one eigenvector (r, beta, p, phi)."""
+    return sideslip_share(vec_rbpp), roll_rate_share(vec_rbpp)
 
 
 def _to_rbpp(order: str, U0):
     """T with x_(r,beta,p,phi) = T x_order."""
-    from .models import LAT_ORDERS, lateral_transform
-
     choice("order", order, sorted(LAT_ORDERS))
     if order == "r,beta,p,phi":
         return np.eye(4)
@@ -331,107 +521,130 @@ def _to_rbpp(order: str, U0):
     return lateral_transform(U0, order, "r,beta,p,phi")
 
 
+class _LatGroup(NamedTuple):
+    """A lateral group with its eigenvector in (r, beta, p, phi) and both shares."""
+
+    eigenvalues: tuple
+    vectors: np.ndarray
+    rbpp: np.ndarray
+    sideslip: float
+    roll_rate: float
+
+
+def _roll_and_spiral(reals):
+    """Two real roots: roll (more roll rate) and spiral, or one roll_spiral mode when their
+    eigenvectors cannot be told apart (the coalescence of roll and spiral)."""
+    a, b = sorted(reals, key=lambda g: -g.roll_rate)
+    cosang = abs(np.vdot(a.rbpp, b.rbpp)) / (np.linalg.norm(a.rbpp) * np.linalg.norm(b.rbpp))
+    if a.roll_rate - b.roll_rate < 1e-3 or cosang > 1.0 - 1e-6:
+        return [_mode_of("roll_spiral", reals)]
+    return [_mode_of("roll", [a]), _mode_of("spiral", [b])]
+
+
+def _lat_pair_two_reals(pairs, reals, w):
+    # the pair is a roll-spiral oscillation only if it has clearly less sideslip than both
+    # real roots (half as much); in strongly coupled cases the Dutch-roll reading wins
+    if pairs[0].sideslip >= 0.5 * min(g.sideslip for g in reals):
+        return _roll_and_spiral(reals) + [_mode_of("dutch_roll", pairs)]
+    return [_mode_of("roll_spiral", pairs), _mode_of("dutch_roll_real", reals)]
+
+
+def _lat_two_pairs(pairs, reals, w):
+    rs, dr = sorted(pairs, key=lambda g: g.sideslip)
+    if dr.sideslip - rs.sideslip < 1e-3:
+        raise ModeIdentificationError(
+            f"two oscillatory pairs with the same sideslip content ({_describe(w)}): cannot tell "
+            "the Dutch roll from a roll-spiral oscillation")
+    return [_mode_of("roll_spiral", [rs]), _mode_of("dutch_roll", [dr])]
+
+
+def _lat_four_reals(pairs, reals, w):
+    by_sb = sorted(reals, key=lambda g: -g.sideslip)
+    if by_sb[1].sideslip - by_sb[2].sideslip < 1e-3:
+        raise ModeIdentificationError(
+            f"four real roots without a clear sideslip pair ({_describe(w)}): cannot find the "
+            "degenerated Dutch roll")
+    return _roll_and_spiral(by_sb[2:]) + [_mode_of("dutch_roll_real", by_sb[:2])]
+
+
+_LAT_STRUCTURES = {(1, 2): _lat_pair_two_reals, (2, 0): _lat_two_pairs, (0, 4): _lat_four_reals}
+
+
 def lateral_modes(A, U0: float | None = None, order: str | None = None) -> list[Mode]:
     """Identify the lateral-directional modes of A by the structure of its eigenvectors.
 
-    ``A`` is 4x4 in the state order ``order`` (``"r,beta,p,phi"`` of 16.244, the default,
-    or ``"v,p,r,phi"`` of 16.243, which needs ``U0`` to turn v into beta), or 6x6 in the
-    state (v, p, r, y_E, phi, psi) of 16.242 (needs ``U0``).
+    Parameters
+    ----------
+    A : array_like
+        4x4 in the state order ``order``, or 6x6 in the state (v, p, r, y_E, phi, psi) of
+        16.242 (needs ``U0``).
+    U0 : float, optional
+        Reference airspeed (m/s), needed to turn v into beta = v/U0.
+    order : {"r,beta,p,phi", "v,p,r,phi"}, optional
+        The state of 16.244a (the default) or of 16.243.
 
-    Names, in the order returned:
+    Returns
+    -------
+    list of Mode
+        Named, in this order:
 
-    - one oscillatory pair and two real roots (the usual structure 16.139): ``roll`` (the
-      real root with the larger roll-rate share), ``spiral`` (the other; stable or not),
-      ``dutch_roll``;
-    - two oscillatory pairs: ``roll_spiral`` (the coupled roll-spiral oscillation, the pair
-      with the smaller sideslip share) and ``dutch_roll``;
-    - one pair with less than half the sideslip share of both real roots: ``roll_spiral``
-      and ``dutch_roll_real`` (a Dutch roll degenerated into two real roots);
-    - four real roots: ``dutch_roll_real`` (the two with most sideslip), ``roll``,
-      ``spiral``; two real non-Dutch-roll roots with indistinguishable eigenvectors (the
-      coalescence of roll and spiral) are reported as one ``roll_spiral`` mode.
-    - with the 6-state form, also ``crossrange`` (eigenvalue 0, eigenvector along y_E) and
-      ``heading`` (eigenvalue 0, along psi). The two zero roots form a Jordan block when
-      psi drives y_E (y_E-dot = U0 cos(Theta0) psi): the heading "eigenvector" returned is
-      then the generalized one, e_psi.
+        - one oscillatory pair and two real roots (the usual structure 16.139): ``roll``
+          (the real root with the larger roll-rate share), ``spiral`` (the other; stable or
+          not), ``dutch_roll``;
+        - two oscillatory pairs: ``roll_spiral`` (the coupled roll-spiral oscillation, the
+          pair with the smaller sideslip share) and ``dutch_roll``;
+        - one pair with less than half the sideslip share of both real roots:
+          ``roll_spiral`` and ``dutch_roll_real`` (a Dutch roll degenerated into two real
+          roots);
+        - four real roots: ``roll``, ``spiral``, ``dutch_roll_real`` (the two with most
+          sideslip); two real non-Dutch-roll roots with indistinguishable eigenvectors (the
+          coalescence of roll and spiral) are reported as one ``roll_spiral`` mode;
+        - with the 6-state form, also ``crossrange`` (eigenvalue 0, eigenvector along y_E)
+          and ``heading`` (eigenvalue 0, along psi). The two zero roots form a Jordan block
+          when psi drives y_E (y_E-dot = U0 cos(Theta0) psi): the heading "eigenvector"
+          returned is then the generalized one, e_psi.
 
-    Eigenvectors are returned in the coordinates of ``A``. Raises
-    :class:`ModeIdentificationError` for a structure it cannot name. Where the modes are
-    strongly coupled (sideslip shares within a few percent of each other, far outside the
-    usual aircraft), the names follow the eigenvector structure, which need not follow a
-    root locus continuously.
+        Eigenvectors are in the coordinates of ``A``. Where the modes are strongly coupled
+        (sideslip shares within a few percent of each other, far outside the usual
+        aircraft), the names follow the eigenvector structure, which need not follow a root
+        locus continuously.
+
+    Raises
+    ------
+    ModeIdentificationError
+        For a structure it cannot name.
+
+    Examples
+    --------
+    A Dutch roll at -0.1 +- 1j in (r, beta), a roll mode at -2 (p) and a spiral at -0.01:
+
+    >>> import numpy as np
+    >>> A = np.array([[-0.1, 1.0, 0.05, 0.0], [-1.0, -0.1, 0.0, 0.05],
+    ...               [0.0, 0.0, -2.0, 0.0], [0.0, 0.0, 1.0, -0.01]])
+    >>> [m.name for m in lateral_modes(A)]
+    ['roll', 'spiral', 'dutch_roll']
     """
-    A = square_matrix("A", A, (4, 6), finite=False)
-    if not np.all(np.isfinite(A)):
-        raise ModeIdentificationError("A has non-finite entries")
-    extra: list[Mode] = []
-    A6 = None
+    A = _finite_A(A)
+    A6, extra = None, []
     if A.shape == (6, 6):
         if order not in (None, "6", "v,p,r,y_E,phi,psi"):
             raise ModelError("a 6x6 A is in the state (v, p, r, y_E, phi, psi) of 16.242")
-        others = [0, 1, 2, 4, 5]
-        if np.any(A[:, 3] != 0) or np.any(A[others, 5] != 0):
-            raise ModeIdentificationError(
-                "6-state A with y_E or psi feeding back into the dynamics: not the 16.242 structure")
-        for name, k in (("crossrange", 3), ("heading", 5)):
-            e = np.zeros((6, 1))
-            e[k, 0] = 1.0
-            extra.append(_make_mode(name, (0.0,), e))
-        A6, A = A, A[np.ix_([0, 1, 2, 4], [0, 1, 2, 4])]
+        A6, (A, extra) = A, _navigation_split(
+            A, [0, 1, 2, 4], (3, 5), ("crossrange", "heading"),
+            "6-state A with y_E or psi feeding back into the dynamics: not the 16.242 structure", driven=((3, 5),))
         order = "v,p,r,phi"
-    order = order or "r,beta,p,phi"
-    T = _to_rbpp(order, U0)
+    T = _to_rbpp(order or "r,beta,p,phi", U0)
     w, V = eig_sorted(A)
-    groups = _group(w, V)
-    shares = [_lateral_shares(T @ vec[:, 0]) for _, vec in groups]
-    pairs = [i for i, (ev, _) in enumerate(groups) if len(ev) == 2]
-    reals = [i for i, (ev, _) in enumerate(groups) if len(ev) == 1]
-
-    def mode(name, idx):
-        if len(idx) == 1:
-            return _make_mode(name, *groups[idx[0]])
-        evs = tuple(groups[i][0][0] for i in idx)
-        vec = np.hstack([groups[i][1] for i in idx])
-        return _make_mode(name, evs, vec)
-
-    def roll_and_spiral(idx):
-        """Two real roots: roll (more roll rate) and spiral, or one roll_spiral mode when
-        their eigenvectors cannot be told apart."""
-        a, b = sorted(idx, key=lambda i: -shares[i][1])
-        va = T @ groups[a][1][:, 0]
-        vb = T @ groups[b][1][:, 0]
-        cosang = abs(np.vdot(va, vb)) / (np.linalg.norm(va) * np.linalg.norm(vb))
-        if shares[a][1] - shares[b][1] < 1e-3 or cosang > 1.0 - 1e-6:
-            both = sorted(idx, key=lambda i: groups[i][0][0].real)
-            return [mode("roll_spiral", both)]
-        return [mode("roll", [a]), mode("spiral", [b])]
-
-    if len(pairs) == 1 and len(reals) == 2:
-        sb_pair = shares[pairs[0]][0]
-        # the pair is a roll-spiral oscillation only if it has clearly less sideslip than both
-        # real roots (half as much); in strongly coupled cases the Dutch-roll reading wins
-        if sb_pair >= 0.5 * min(shares[i][0] for i in reals):
-            modes = roll_and_spiral(reals) + [mode("dutch_roll", pairs)]
-        else:
-            reals_sorted = sorted(reals, key=lambda i: groups[i][0][0].real)
-            modes = [mode("roll_spiral", pairs), mode("dutch_roll_real", reals_sorted)]
-    elif len(pairs) == 2:
-        rs, dr = sorted(pairs, key=lambda i: shares[i][0])
-        if shares[dr][0] - shares[rs][0] < 1e-3:
-            raise ModeIdentificationError(
-                f"two oscillatory pairs with the same sideslip content ({_describe(w)}): cannot tell "
-                "the Dutch roll from a roll-spiral oscillation")
-        modes = [mode("roll_spiral", [rs]), mode("dutch_roll", [dr])]
-    elif len(reals) == 4:
-        by_sb = sorted(reals, key=lambda i: -shares[i][0])
-        dr = sorted(by_sb[:2], key=lambda i: groups[i][0][0].real)
-        if shares[by_sb[1]][0] - shares[by_sb[2]][0] < 1e-3:
-            raise ModeIdentificationError(
-                f"four real roots without a clear sideslip pair ({_describe(w)}): cannot find the "
-                "degenerated Dutch roll")
-        modes = roll_and_spiral(by_sb[2:]) + [mode("dutch_roll_real", dr)]
-    else:
+    groups = []
+    for ev, vec in _group(w, V):
+        rbpp = T @ vec[:, 0]
+        groups.append(_LatGroup(ev, vec, rbpp, *_lateral_shares(rbpp)))
+    pairs = [g for g in groups if len(g.eigenvalues) == 2]
+    reals = [g for g in groups if len(g.eigenvalues) == 1]
+    classify = _LAT_STRUCTURES.get((len(pairs), len(reals)))
+    if classify is None:
         raise ModeIdentificationError(f"unrecognised lateral eigenstructure: {_describe(w)}")
+    modes = classify(pairs, reals, w)
     if A6 is not None:
         modes = [_embed6(A6, m, [0, 1, 2, 4], (5, 3)) for m in modes] + extra
     return modes

@@ -67,111 +67,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .data import THRUST_LAWS, FlightCondition
-from .errors import ModelError
+from .aircraft import THRUST_LAWS, FlightCondition, condition_argument
+from .numerics import central_differences, integrate
+from .symbolic.jacobian import model_for
+from .trim import WIND_INPUTS, WIND_STATES, Trim
 from .validate import choice
 
-__all__ = ["STATES", "INPUTS", "LongitudinalModel", "Trim", "Response", "perturbation_map",
-           "to_linear_states", "from_linear_states", "central_differences", "integrate"]
-
-STATES = ("V", "alpha", "q", "theta", "h", "x_E")
-INPUTS = ("delta_e", "thrust")
-
-
-def central_differences(f, x, u, dx, du):
-    """Central-difference Jacobians (df/dx, df/du) of ``f(x, u)`` at (x, u), with the
-    steps ``dx`` (one per state) and ``du`` (one per input). The longitudinal view
-    linearizes, and the 12-state model checks its symbolic Jacobians, with it."""
-    x, u = np.asarray(x, dtype=float), np.asarray(u, dtype=float)
-
-    def column(j, steps, of_x):
-        e = np.zeros(len(steps))
-        e[j] = steps[j]
-        if of_x:
-            return (f(x + e, u) - f(x - e, u)) / (2.0 * steps[j])
-        return (f(x, u + e) - f(x, u - e)) / (2.0 * steps[j])
-
-    A = np.column_stack([column(j, dx, True) for j in range(len(x))])
-    B = np.column_stack([column(j, du, False) for j in range(len(u))])
-    return A, B
-
-
-def integrate(rates, t_eval, x0, u_of, *, breakpoints=(), scale=None, rtol: float = 1e-8,
-              atol: float = 1e-10, method: str = "RK45", max_step: float = math.inf):
-    """x(t) at ``t_eval`` of x-dot = ``rates(x, u_of(t))`` from ``x0``, by
-    ``scipy.integrate.solve_ivp``; returns (states (n, len(t_eval)), number of evaluations).
-
-    Integration restarts at each of the ``breakpoints`` (times where a command jumps or has
-    a corner), so that no step straddles a discontinuity; the command is sampled inside
-    each open segment, so that a jump at a break point belongs to the segment it starts
-    (the solver evaluates at both ends). ``atol`` applies to the states divided by
-    ``scale`` (default 1). A failed integration raises :class:`ModelError`."""
-    from scipy.integrate import solve_ivp
-
-    t_eval = np.asarray(t_eval, dtype=float)
-    x0 = np.asarray(x0, dtype=float)
-    scale = np.ones(len(x0)) if scale is None else np.asarray(scale, dtype=float)
-
-    def segment_rhs(a, b):
-        eps = 1e-9 * (b - a)
-
-        def rhs(t, z):
-            return rates(z * scale, u_of(min(max(t, a + eps), b - eps))) / scale
-        return rhs
-
-    t0, tf = float(t_eval[0]), float(t_eval[-1])
-    cuts = [t0] + sorted(b for b in set(map(float, breakpoints)) if t0 < b < tf) + [tf]
-    z = x0 / scale
-    xs, nfev = [], 0
-    for k, (a, b) in enumerate(zip(cuts[:-1], cuts[1:], strict=True)):
-        last = k == len(cuts) - 2
-        mask = (t_eval >= a) & ((t_eval <= b) if last else (t_eval < b))
-        sol = solve_ivp(segment_rhs(a, b), (a, b), z, method=method, rtol=rtol, atol=atol,
-                        dense_output=True, max_step=max_step)
-        if not sol.success:
-            raise ModelError(f"integration failed on [{a:g}, {b:g}] s: {sol.message}")
-        nfev += sol.nfev
-        if mask.any():
-            xs.append(sol.sol(t_eval[mask]))
-        z = sol.y[:, -1]  # the state at b: the next segment starts there
-    return np.hstack(xs) * scale[:, None], nfev
-
-
-@dataclass(frozen=True)
-class Trim:
-    """A trimmed steady straight flight: state ``x`` (6), input ``u`` = (delta_e, T)."""
-
-    x: np.ndarray
-    u: np.ndarray
-    residual: float  # max |x-dot of V, alpha, q| at the solution
-
-    @property
-    def V(self) -> float:
-        return float(self.x[0])
-
-    @property
-    def alpha(self) -> float:
-        return float(self.x[1])
-
-    @property
-    def theta(self) -> float:
-        return float(self.x[3])
-
-    @property
-    def gamma(self) -> float:
-        return float(self.x[3] - self.x[1])
-
-    @property
-    def h(self) -> float:
-        return float(self.x[4])
-
-    @property
-    def delta_e(self) -> float:
-        return float(self.u[0])
-
-    @property
-    def thrust(self) -> float:
-        return float(self.u[1])
+__all__ = ["WIND_STATES", "WIND_INPUTS", "LongitudinalModel", "Trim", "Response", "perturbation_map",
+           "to_linear_states", "from_linear_states"]
 
 
 @dataclass(frozen=True)
@@ -198,10 +101,17 @@ class LongitudinalModel:
     rigid body :class:`smallpert.symbolic.jacobian.RigidBodyModel` in symmetric flight, in
     wind axes (see the module docstring).
 
-    >>> from smallpert.data import load_aircraft        # doctest: +SKIP
-    >>> model = LongitudinalModel.from_condition(load_aircraft("b747").condition("2"))  # doctest: +SKIP
-    >>> trim = model.trim()                             # doctest: +SKIP
-    >>> A, B = model.jacobian(trim)                     # doctest: +SKIP
+    Its Jacobian at the trim agrees with the A_LON the source prints for the B747 in
+    condition 2 (16.196; the first two rows here) within 2e-4:
+
+    >>> import numpy as np
+    >>> from smallpert.aircraft import load_aircraft
+    >>> model = LongitudinalModel.from_condition(load_aircraft("b747").condition("2"))
+    >>> trim = model.trim()
+    >>> A, b = model.jacobian_lon(trim)
+    >>> printed = [[-0.0212, 0.0466, 0.0, -9.81], [-0.2231, -0.5841, 80.0055, 0.0]]
+    >>> bool(np.allclose(A[:2], printed, atol=2e-4))
+    True
     """
 
     fc: FlightCondition
@@ -213,8 +123,7 @@ class LongitudinalModel:
     @classmethod
     def from_condition(cls, fc: FlightCondition, *, density: str = "isa", cl0: str = "data",
                        thrust_law: str | None = None) -> "LongitudinalModel":
-        from .symbolic.jacobian import model_for
-
+        fc = condition_argument(fc)
         choice("density", density, ("isa", "constant"))
         choice("cl0", cl0, ("data", "weight"))
         law = choice("thrust_law", thrust_law or fc.thrust_law, sorted(THRUST_LAWS))
@@ -254,7 +163,7 @@ class LongitudinalModel:
         else:
             x12, u4, res = self.full.trim(V, h, gamma, tol)
         x = _symmetric_to_wind(x12, self.fc.altitude)
-        return Trim(x=x, u=np.array([u4[1], u4[0]]), residual=res)
+        return Trim(x=x, u=np.array([u4[1], u4[0]]), residual=res, states=WIND_STATES, inputs=WIND_INPUTS)
 
     # --- linearization ------------------------------------------------------------------
     def jacobian(self, trim: Trim, rel_step: float = 1e-6):

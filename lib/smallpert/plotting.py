@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .paths import project_root
+
 __all__ = ["style", "phasor_diagram", "root_locus", "time_history", "new_figure", "s_plane",
            "root_geometry", "root_path", "state_panels", "tracked_locus", "body_stability_axes",
            "stacked_histories", "curve_and_tangent", "matrix_magnitude", "level_boxes", "aircraft_style", "mark_aircraft",
@@ -20,9 +22,7 @@ def style() -> None:
     ``MATPLOTLIBRC`` at it). Calling it makes a figure independent of whatever rc state or
     environment the kernel started with, so the build, nbval and a JupyterLab session draw
     the same bytes. Idempotent; the backend is left alone."""
-    import matplotlib as mpl
-
-    from .paths import project_root
+    import matplotlib as mpl  # ~0.3 s: only the callers pay
 
     rc = project_root() / "matplotlibrc"
     if rc.is_file():
@@ -31,7 +31,7 @@ def style() -> None:
 
 def new_figure(nrows: int = 1, ncols: int = 1, **kwargs):
     """``plt.subplots`` with the book's style and a constrained layout."""
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # ~0.8 s: only the callers pay
 
     style()
     kwargs.setdefault("layout", "constrained")
@@ -87,7 +87,7 @@ def root_locus(parameter, eigenvalues, ax=None, *, label: str = "", cmap: str = 
                marker: str = "o", size: float = 10):
     """Eigenvalues over a parameter sweep: ``eigenvalues`` has shape (n_points, n_states);
     points are coloured by the parameter value, with a colour bar."""
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # ~0.8 s: only the callers pay
 
     if ax is None:
         _, ax = new_figure()
@@ -204,14 +204,14 @@ def body_stability_axes(ax, alpha_b0: float):
 def stacked_histories(t, runs: dict, series, *, title: str = "", figsize=(6.4, 6.4), legend_loc="upper right"):
     """One axis per state variable with several runs overlaid (Figures 16.3-16.4).
 
-    ``runs`` maps a legend label to ``(X, style)``, ``X`` of shape (n_t, n_states);
-    ``series`` lists ``(column, ylabel, reference, scale)``: each axis plots
-    ``(X[:, column] - reference) * scale``. Returns ``(fig, axs)``."""
+    ``runs`` maps a legend label to ``(X, style)``, ``X`` of shape (n_states, n_t) as
+    python-control's; ``series`` lists ``(row, ylabel, reference, scale)``: each axis plots
+    ``(X[row] - reference) * scale``. Returns ``(fig, axs)``."""
     fig, axs = new_figure(len(series), 1, figsize=figsize, sharex=True)
     axs = np.atleast_1d(axs)
     for ax, (i, label, ref, scale) in zip(axs, series, strict=True):
         for name, (X, kw) in runs.items():
-            ax.plot(t, (X[:, i] - ref) * scale, label=name, **kw)
+            ax.plot(t, (X[i] - ref) * scale, label=name, **kw)
         ax.set_ylabel(label)
     axs[0].legend(loc=legend_loc)
     axs[-1].set_xlabel("t (s)")

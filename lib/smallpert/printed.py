@@ -48,6 +48,24 @@ def load_printed(name: str) -> dict:
 
     Numbers are kept as the strings the source prints, so a test can derive the rounding
     tolerance from the printed digits (see :func:`printed_tolerance`).
+
+    Parameters
+    ----------
+    name : str
+        A file name under ``data/printed/`` (``"b747"``, ``"b747_lateral"``, ...).
+
+    Returns
+    -------
+    dict
+        The file's tables, every number a string as printed.
+
+    Examples
+    --------
+    The short period of the B747 in condition 2 as the source prints it (16.203a-b):
+
+    >>> import smallpert as sp
+    >>> sp.load_printed("b747")["short_period"]["zeta"]
+    '0.6255'
     """
     path = resolve(name, data_dir() / "printed", what="printed-values")
     raw = read_toml(path, what="printed-values")
@@ -67,7 +85,25 @@ def _mantissa_exponent(text) -> tuple[str, str]:
 
 
 def printed_value(text: str) -> float:
-    """A printed number (``"-0,0212"`` or ``"-0.0212"``) as a float."""
+    """A printed number (``"-0,0212"`` or ``"-0.0212"``) as a float.
+
+    Parameters
+    ----------
+    text : str
+        The number as printed (decimal comma or point, optional exponent).
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    X-hat_u of the B747 in condition 2 (Section 16.7.4):
+
+    >>> import smallpert as sp
+    >>> sp.printed_value("-0,0212")
+    -0.0212
+    """
     mantissa, exponent = _mantissa_exponent(text)
     value = float(f"{mantissa}e{exponent}" if exponent else mantissa)
     if not math.isfinite(value):

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
 
+from .datafiles import read_toml, record_listing
 from .errors import DataError
 from .paths import data_dir
 from .schema import Field, Where, read_table
@@ -140,16 +141,12 @@ def read_provenance(raw: Mapping, file: str | Path) -> Provenance | None:
 
 def data_files() -> list[Path]:
     """Every data file of the pack: ``data/<kind>/<name>.toml``, sorted."""
-    from .datafiles import record_listing
-
     record_listing(data_dir())
     return sorted(data_dir().glob("*/*.toml"))
 
 
 def load_provenance(path: str | Path) -> Provenance | None:
     """Read the data file ``path`` (as every loader does) and return its provenance."""
-    from .datafiles import read_toml  # datafiles validates provenance on every read
-
     path = Path(path)
     return read_provenance(read_toml(path, what="data"), path)
 

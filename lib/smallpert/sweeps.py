@@ -21,8 +21,11 @@ from typing import Callable
 
 import numpy as np
 
+from .derivatives import lateral_derivatives, longitudinal_derivatives
 from .errors import ModelError
 from .lti import characteristic_polynomial
+from .models import lateral_matrices, lateral_matrices_6, longitudinal_matrices
+from .modes import lateral_modes, mode_real_part
 from .validate import choice
 
 __all__ = [
@@ -54,9 +57,6 @@ def affine_stack(A_of: Callable[[float], np.ndarray], values, *, check: bool = T
 
 def lateral_builder(fc, coefficient: str, order: str = "r,beta,p,phi"):
     """v -> A_LD of ``fc`` with ``coefficient`` set to v (16.244 or 16.243)."""
-    from .derivatives import lateral_derivatives
-    from .models import lateral_matrices, lateral_matrices_6
-
     def A_of(value):
         d = lateral_derivatives(fc.with_coefficients(**{coefficient: value}))
         return lateral_matrices_6(d)[0] if order == "6" else lateral_matrices(d, order)[0]
@@ -66,9 +66,6 @@ def lateral_builder(fc, coefficient: str, order: str = "r,beta,p,phi"):
 
 def longitudinal_builder(fc, coefficient: str, form: str = "exact"):
     """v -> A_LON of ``fc`` with ``coefficient`` set to v (16.147b)."""
-    from .derivatives import longitudinal_derivatives
-    from .models import longitudinal_matrices
-
     def A_of(value):
         return longitudinal_matrices(longitudinal_derivatives(fc.with_coefficients(**{coefficient: value})), form)[0]
 
@@ -223,8 +220,6 @@ class Threshold:
 
 
 def _real_part(A_of, identify, mode):
-    from .modes import mode_real_part
-
     def f(v):
         return mode_real_part(identify(A_of(v)), mode)
 
@@ -234,9 +229,7 @@ def _real_part(A_of, identify, mode):
 def find_threshold(A_of, mode: str, a: float, b: float, *, identify=None, xtol: float = 1e-10) -> Threshold:
     """The parameter in [a, b] where Re(lambda_mode) = 0, by ``scipy.optimize.brentq``;
     ``identify`` maps A to named modes (default :func:`smallpert.modes.lateral_modes`)."""
-    from scipy.optimize import brentq
-
-    from .modes import lateral_modes
+    from scipy.optimize import brentq  # ~0.5 s: only the callers pay
 
     f = _real_part(A_of, identify or lateral_modes, mode)
     fa, fb = f(a), f(b)
@@ -250,8 +243,6 @@ def find_threshold(A_of, mode: str, a: float, b: float, *, identify=None, xtol: 
 def find_thresholds(A_of, mode: str, grid, *, identify=None, xtol: float = 1e-10) -> list[Threshold]:
     """Every stability change of ``mode`` over ``grid``: sign changes of Re(lambda_mode) on
     the grid, each refined by :func:`find_threshold`."""
-    from .modes import lateral_modes
-
     identify = identify or lateral_modes
     grid = np.asarray(grid, dtype=float)
     f = _real_part(A_of, identify, mode)

@@ -13,7 +13,7 @@ import math
 import re
 from functools import lru_cache
 
-from .errors import UnitParseError
+from .errors import UnitParseError, UnknownNameError
 
 __all__ = ["ureg", "parse_quantity", "UnitParseError", "SI_UNITS", "MAX_MAGNITUDE", "MIN_MAGNITUDE",
            "FT", "LBF", "SLUG", "SLUG_FT2"]
@@ -29,7 +29,7 @@ SLUG_FT2 = SLUG * FT**2  # kg m^2 per slug ft^2
 
 @lru_cache(maxsize=1)
 def _registry():
-    import pint
+    import pint  # ~0.3 s: only the callers pay
 
     return pint.UnitRegistry()
 
@@ -82,7 +82,7 @@ _MAX_TEXT = 80
 
 def _unit(text: str):
     """pint's unit for ``text``, already known to match the strict unit grammar."""
-    import pint
+    import pint  # ~0.3 s: only the callers pay
 
     try:
         return _registry().parse_units(text)
@@ -110,7 +110,7 @@ def parse_quantity(value, kind: str) -> float:
     """
     target = SI_UNITS.get(kind, kind)
     if kind not in SI_UNITS and not _UNIT_ONLY.fullmatch(kind):
-        raise KeyError(f"unknown quantity kind {kind!r}")
+        raise UnknownNameError(f"unknown quantity kind {kind!r}")
     what = kind if kind in SI_UNITS else f"quantity in {target}"
     bare_ok = target in _BARE_NUMBER_UNITS
     if isinstance(value, bool):
@@ -136,7 +136,7 @@ def parse_quantity(value, kind: str) -> float:
         if not bare_ok:
             raise UnitParseError(f"{value!r} has no unit (expected a {what}, e.g. \"{value} {target}\")")
         return _check_magnitude(value, number, target)
-    import pint
+    import pint  # ~0.3 s: only the callers pay
 
     unit = _unit(unit_text)
     try:

@@ -9,11 +9,14 @@ array-like into a 2-D float array and checks its shape and that every entry is f
 
 from __future__ import annotations
 
+import math
+import numbers
+
 import numpy as np
 
-from .errors import ModelError
+from .errors import ArgumentTypeError, ModelError
 
-__all__ = ["choice", "square_matrix"]
+__all__ = ["choice", "square_matrix", "real_number", "real_array", "instance"]
 
 
 def choice(name: str, value, allowed):
@@ -40,4 +43,33 @@ def square_matrix(name: str, A, sizes=None, *, finite: bool = True) -> np.ndarra
     if finite and not np.all(np.isfinite(M)):
         raise ModelError(f"{name} has non-finite entries")
     return M
+
+
+
+def real_number(name: str, value) -> float:
+    """``value`` as a float if it is a finite real number (not a bool), else ModelError naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value):
+        raise ModelError(f"{name} must be a finite number, got {value!r}")
+    return float(value)
+
+
+def real_array(name: str, value, ndim: int | None = None) -> np.ndarray:
+    """``value`` as a float array (of ``ndim`` dimensions if given) with finite entries,
+    else ModelError naming ``name``."""
+    try:
+        a = np.array(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ModelError(f"{name} is not a numeric array: {exc}") from None
+    if ndim is not None and a.ndim != ndim:
+        raise ModelError(f"{name} must be a {ndim}-D array, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ModelError(f"{name} has non-finite entries")
+    return a
+
+
+def instance(name: str, value, cls, what: str | None = None):
+    """``value`` if it is an instance of ``cls``, else ArgumentTypeError naming ``name``."""
+    if not isinstance(value, cls):
+        raise ArgumentTypeError(f"{name} must be {what or 'a ' + cls.__name__}, got {type(value).__name__}")
+    return value
 

@@ -7,10 +7,12 @@ frozen condition, the loaded one is never changed.
 
 from __future__ import annotations
 
-from dataclasses import replace
+import numbers
+from dataclasses import fields, replace
 from types import MappingProxyType
 
-from .errors import DataError, ModelError
+from .coefficients import COEFFICIENTS
+from .errors import DataError, ModelError, UnknownNameError
 
 __all__ = ["Variants"]
 
@@ -21,12 +23,14 @@ class Variants:
 
     def with_coefficients(self, **changes: float):
         """A copy with some coefficients replaced, e.g. for a parameter sweep."""
-        from .aircraft import COEFFICIENTS
-
         unknown = sorted(set(changes) - set(COEFFICIENTS))
         if unknown:
-            raise KeyError(f"unknown coefficient(s) {unknown}")
+            raise UnknownNameError(f"unknown coefficient(s) {unknown}; known: {', '.join(COEFFICIENTS)}")
         merged = dict(self.coefficients)
+        for k, v in changes.items():
+            if isinstance(v, bool) or not isinstance(v, numbers.Real):
+                raise DataError(f"must be a number, got {v!r}", file=self.file, condition=self.id,
+                                field=f"coefficients.{k}")
         merged.update({k: float(v) for k, v in changes.items()})
         return replace(self, coefficients=MappingProxyType(dict(sorted(merged.items()))))
 
@@ -70,5 +74,9 @@ class Variants:
         return self.with_coefficients(**changes)
 
     def with_values(self, **changes):
-        """A copy with condition attributes replaced (``m``, ``Iyy``, ``static_margin``, ...)."""
+        """A copy with condition attributes replaced (``m``, ``Iyy``, ``static_margin``, ...),
+        checked as a loaded condition is (``FlightCondition.__post_init__``)."""
+        unknown = sorted(set(changes) - {f.name for f in fields(self)})
+        if unknown:
+            raise UnknownNameError(f"unknown condition attribute(s) {unknown}")
         return replace(self, **changes)

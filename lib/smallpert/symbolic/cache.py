@@ -35,7 +35,7 @@ import sympy as sp
 
 from ..paths import cache_dir
 
-__all__ = ["cached", "cache_dir", "code_hash", "dumps", "loads", "safe_parse"]
+__all__ = ["cached", "code_hash", "dumps", "loads", "safe_parse"]
 
 # modules that do not produce derivations: editing them must not invalidate the cache
 _NOT_PRODUCERS = {"printed.py", "render.py"}

@@ -25,6 +25,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import thrust as th
+from ..errors import ModelError
 from .cache import cached
 
 __all__ = [
@@ -288,7 +289,7 @@ def si_unit(expr, eta=None) -> str:
         t = t.subs({x: 1 for x in t.free_symbols if x not in (mt, s, kg)})
         units.add(sp.powsimp(sp.simplify(t), force=True).as_coeff_Mul()[1])
     if len(units) != 1:
-        raise ValueError(f"terms of different units: {units}")
+        raise ModelError(f"terms of different units: {units}")
     unit = units.pop()
     text = sp.sstr(unit).replace("meter", "m").replace("second", "s").replace("kilogram", "kg")
     return "1" if unit == 1 else text

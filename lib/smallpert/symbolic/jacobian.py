@@ -50,21 +50,26 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
+from ..aircraft import THRUST_LAWS
 from ..atmosphere import G0, R_AIR, isa_layer
 from ..errors import ModelError
-from ..nonlinear import central_differences, integrate
+from ..numerics import central_differences, integrate
+from ..trim import Trim
 from ..validate import choice
 from . import rigid_body as rb
 from .cache import cached
 from .mass_matrix import X_LD, X_LON
 
-__all__ = ["STATES", "RATES", "INPUTS", "PARAMETERS", "COEFF_NAMES", "symbolic_residual",
+__all__ = ["RIGID_BODY_STATES", "RATES", "RIGID_BODY_INPUTS", "RIGID_BODY_STATE_NAMES", "RIGID_BODY_INPUT_NAMES",
+           "PARAMETERS", "COEFF_NAMES", "symbolic_residual",
            "symbolic_actions", "symbolic_jacobians", "symbolic_symmetric", "RigidBodyModel",
            "model_for", "simulate", "simulate_linear"]
 
-STATES = X_LON + X_LD
-RATES = tuple(rb.rate_of(s) for s in STATES)
-INPUTS = sp.symbols("delta_T delta_e delta_a delta_r", real=True)
+RIGID_BODY_STATES = X_LON + X_LD
+RATES = tuple(rb.rate_of(s) for s in RIGID_BODY_STATES)
+RIGID_BODY_INPUTS = sp.symbols("delta_T delta_e delta_a delta_r", real=True)
+RIGID_BODY_STATE_NAMES = tuple(str(s) for s in RIGID_BODY_STATES)
+RIGID_BODY_INPUT_NAMES = tuple(str(s) for s in RIGID_BODY_INPUTS)
 
 COEFF_NAMES = ("CL_alpha", "CL_alphadot", "CL_q", "CL_M", "CL_de", "CD_alpha", "CD_alphadot", "CD_q",
                "CD_M", "CD_de",
@@ -92,7 +97,7 @@ def symbolic_actions(eta: int = -2) -> sp.Matrix:
 def _model(eta):
     p = _P
     U, V, W, P, Q, R = rb.U, rb.V, rb.W, rb.P, rb.Q, rb.R
-    dT, de, da, dr = INPUTS
+    dT, de, da, dr = RIGID_BODY_INPUTS
     Vt = sp.sqrt(U**2 + V**2 + W**2)
     alpha = sp.atan(W / U)
     beta = sp.asin(V / Vt)
@@ -126,14 +131,14 @@ def _model(eta):
     sub = {rb.m: p["m"], rb.g: p["g"], rb.Ixx: p["Ixx"], rb.Iyy: p["Iyy"], rb.Izz: p["Izz"], rb.Ixz: p["Ixz"],
            **rb.actions_substitution(forces, moments)}
     by = rb.residuals(lambda e: e.xreplace(sub))
-    return sp.Matrix([by[s] for s in STATES]), sp.Matrix(list(forces) + list(moments))
+    return sp.Matrix([by[s] for s in RIGID_BODY_STATES]), sp.Matrix(list(forces) + list(moments))
 
 
 @cached
 def symbolic_jacobians(eta: int = -2):
     """(r, dr/dxdot, dr/dx, dr/du) of the model, symbolic in states, rates, inputs, parameters."""
     r = symbolic_residual(eta)
-    return r, r.jacobian(list(RATES)), r.jacobian(list(STATES)), r.jacobian(list(INPUTS))
+    return r, r.jacobian(list(RATES)), r.jacobian(list(RIGID_BODY_STATES)), r.jacobian(list(RIGID_BODY_INPUTS))
 
 
 def _values(fc, Tmax: float, eta: int, density: str, cl0: str = "weight",
@@ -169,7 +174,7 @@ def _values(fc, Tmax: float, eta: int, density: str, cl0: str = "weight",
     return vals
 
 
-_U, _W, _Q, _XE, _ZE, _TH = (STATES.index(s) for s in (rb.U, rb.W, rb.Q, rb.X_E, rb.Z_E, rb.Theta))
+_U, _W, _Q, _XE, _ZE, _TH = (RIGID_BODY_STATES.index(s) for s in (rb.U, rb.W, rb.Q, rb.X_E, rb.Z_E, rb.Theta))
 
 
 @dataclass
@@ -236,10 +241,10 @@ class RigidBodyModel:
         Vdot = alphadot = Qdot = 0 with Q = 0 and Theta = gamma + alpha for the incidence
         alpha, the elevator delta_e and the throttle delta_T (``scipy.optimize.root``, started
         from alpha = delta_e = 0 and the throttle that balances the drag, which is the
-        solution when C_L0 balances the weight). Returns (x, u, residual), the 12 states, the
-        4 inputs and max |Vdot/g, alphadot, Qdot|; raises :class:`ModelError` if it fails,
+        solution when C_L0 balances the weight). Returns a :class:`~smallpert.trim.Trim`
+        (unpacks as x, u, residual): the 12 states, the 4 inputs and max |Vdot/g, alphadot, Qdot|; raises :class:`ModelError` if it fails,
         needs |alpha| > 30 deg, or ``h`` lies outside :attr:`altitudes`."""
-        from scipy.optimize import root
+        from scipy.optimize import root  # ~0.5 s: only the callers pay
 
         fc = self.fc
         V = fc.U0 if V is None else float(V)
@@ -276,7 +281,8 @@ class RigidBodyModel:
         xs, us = state(z)
         x = np.zeros(12)
         x[[_U, _W, _Q, _XE, _ZE, _TH]] = xs
-        return x, np.array([us[0], us[1], 0.0, 0.0]), res
+        return Trim(x=x, u=np.array([us[0], us[1], 0.0, 0.0]), residual=res,
+                    states=RIGID_BODY_STATE_NAMES, inputs=RIGID_BODY_INPUT_NAMES)
 
     def jacobians(self, x=None, u=None):
         """F = -M^-1 dr/dx and G = -M^-1 dr/du at (x, u), with xdot = rates(x, u)."""
@@ -318,8 +324,6 @@ def model_for(fc, Tmax: float = 4 * 205e3, thrust_law: str | None = None,
     tables of the data files carry no throttle data (``Tmax=1`` makes delta_T the thrust in
     newtons).
     """
-    from ..data import THRUST_LAWS
-
     eta = THRUST_LAWS[choice("thrust_law", thrust_law or fc.thrust_law, sorted(THRUST_LAWS))]
     vals = _values(fc, Tmax, eta, density, cl0, thrust_density, speed_of_sound)
     p = [vals[s.name] for s in PARAMETERS]
@@ -354,7 +358,7 @@ def _lambdified(eta: int) -> tuple:
     """r, dr/dxdot, dr/dx, dr/du and the actions as numpy functions of (rates, states,
     inputs, parameters): lambdified once per thrust law and process (half a second each
     time), every flight condition then only supplies its parameter values."""
-    args = (list(RATES), list(STATES), list(INPUTS), list(PARAMETERS))
+    args = (list(RATES), list(RIGID_BODY_STATES), list(RIGID_BODY_INPUTS), list(PARAMETERS))
     return tuple(sp.lambdify(args, e, modules="numpy", cse=True) for e in (*symbolic_jacobians(eta), symbolic_actions(eta)))
 
 
@@ -365,8 +369,8 @@ def symbolic_symmetric(eta: int = -2):
     3x3 block of dr/dxdot in (Udot, Wdot, Qdot) and f = -r(0, x, u), 6-vector in the order
     of X_LON; the other rows of dr/dxdot are the identity (16.1c-d are explicit)."""
     r = symbolic_residual(eta)
-    lon = [STATES.index(s) for s in X_LON]
-    zero = {s: 0 for s in (*X_LD, *INPUTS[2:])}
+    lon = [RIGID_BODY_STATES.index(s) for s in X_LON]
+    zero = {s: 0 for s in (*X_LD, *RIGID_BODY_INPUTS[2:])}
     rs = r.extract(lon, [0]).xreplace(zero)
     M = rs.jacobian([rb.rate_of(s) for s in X_LON])
     if M[3:, :] != sp.Matrix.hstack(sp.zeros(3, 3), sp.eye(3)):  # 16.1c-d are explicit in the rates
@@ -387,28 +391,29 @@ def _lambdified_symmetric(eta: int):
     sol = ph.LUsolve(rhs)
     back = {ph[k]: M[k] for k in range(9) if ph[k] != 0} | {rhs[k]: f[k] for k in range(3)}
     rates = [e.xreplace(back) for e in sol] + list(f[3:])
-    return sp.lambdify([*X_LON, *INPUTS[:2], *PARAMETERS], tuple(rates), modules="math", cse=True)
+    return sp.lambdify([*X_LON, *RIGID_BODY_INPUTS[:2], *PARAMETERS], tuple(rates), modules="math", cse=True)
 
 
 def simulate(model: RigidBodyModel, t_eval, x0=None, u_fun=None, rtol: float = 1e-9,
              atol: float = 1e-9):
     """Integrate the nonlinear model (:func:`smallpert.nonlinear.integrate`, RK45, steps of
     at most 0.5 s) from ``x0`` (default the trim) with inputs ``u_fun(t)`` (default the trim
-    settings); returns the states at ``t_eval`` as an array of shape (len(t_eval), 12)."""
+    settings); returns the states at ``t_eval`` as an array of shape (12, len(t_eval)): state
+    by time, as python-control and :meth:`smallpert.nonlinear.LongitudinalModel.simulate`."""
     x0 = model.x0 if x0 is None else np.asarray(x0, dtype=float)
     u_fun = u_fun or (lambda t: model.u0)
     x, _ = integrate(model.rates, t_eval, x0, u_fun, rtol=rtol, atol=atol, max_step=0.5)
-    return x.T
+    return x
 
 
 def simulate_linear(F, G, t_eval, dx0=None, du_fun=None):
     """The linearized model dx' = F dx + G du from ``dx0`` (default 0) with inputs
     ``du_fun(t)`` (default 0), integrated like :func:`simulate`; returns dx at ``t_eval``,
-    shape (len(t_eval), n). The states that drift along the nominal trajectory (X_E) are
+    shape (n, len(t_eval)). The states that drift along the nominal trajectory (X_E) are
     added by the caller."""
     n = F.shape[0]
     dx0 = np.zeros(n) if dx0 is None else np.asarray(dx0, dtype=float)
     du_fun = du_fun or (lambda t: np.zeros(G.shape[1]))
     x, _ = integrate(lambda x, u: F @ x + G @ u, t_eval, dx0, du_fun, rtol=1e-10, atol=1e-10,
                      max_step=0.5)
-    return x.T
+    return x

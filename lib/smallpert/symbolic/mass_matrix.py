@@ -159,7 +159,6 @@ def reduced_longitudinal(hatted: dict):
     """16.147b-c from 16.144: W0 = Q0 = 0 (stability axes, no pitch rate), range and height
     rows and columns removed (16.147a), derivatives written hatted (16.147d):
     X = m X-hat, Z = m Z-hat, M = I_yy M-hat (Z_wdot = m Z-hat_wdot, M_wdot = I_yy M-hat_wdot)."""
-    from .linearize import REF
     A, B = explicit_longitudinal()
     keep = [0, 1, 2, 5]
     D = DERIV

@@ -26,16 +26,13 @@ import sympy as sp
 from . import rigid_body as rb
 from .cache import cached
 from .linearize import REF
+from .mass_matrix import reduced_longitudinal
+from .symbols import HATTED, omega, omega_n, s, sigma, t, zeta
 
 __all__ = ["s", "t", "sigma", "omega", "zeta", "omega_n", "pair_factor", "characteristics",
            "real_block_form", "modal_decomposition", "block_determinant", "scaled_eigenvectors",
            "short_period", "phugoid"]
 
-s, t = sp.symbols("s t")
-sigma = sp.Symbol("sigma", real=True)
-omega = sp.Symbol("omega", positive=True)
-zeta = sp.Symbol("zeta", positive=True)
-omega_n = sp.Symbol("omega_n", positive=True)
 U0, g, Theta0 = REF[rb.U], rb.g, REF[rb.Theta]
 
 
@@ -147,12 +144,17 @@ def scaled_eigenvectors():
             "16.211 (scaling)": (scaled, T * chi / (T * chi)[3])}
 
 
+@cached  # seconds of sympy (16.144 reduced and simplified): cached on disk
+def _derived_16_147b():
+    """16.147b as derived here (from 16.144, :func:`~smallpert.symbolic.mass_matrix.reduced_longitudinal`),
+    not as printed: the approximations start from it, so a misprint of 16.147 cannot sit on
+    both sides of their checks against the printed 16.213-16.232."""
+    return reduced_longitudinal(HATTED)[0]
+
+
 def _A_simplified(h):
     """16.147b with Z_wdot = Z_q = 0 (the simplifications the approximations of the source use)."""
-    from .printed import eq_16_147
-
-    A = eq_16_147[0]
-    return A.subs({h["Zwdot"]: 0, h["Zq"]: 0})
+    return _derived_16_147b().subs({h["Zwdot"]: 0, h["Zq"]: 0})
 
 
 def short_period():
@@ -161,9 +163,7 @@ def short_period():
     characteristic polynomial s^2 + 2 zeta omega_n s + omega_n^2 gives 16.217a-b; in the alpha
     derivatives (Z_alpha = U0 Z_w, M_alpha = U0 M_w, M_alphadot = U0 M_wdot) 16.217c-d; without
     Z_w and M_wdot (Z_w -> 0 in the stiffness, Z_w, M_wdot -> 0 in the damping) 16.218."""
-    from .printed import eq_16_147
-
-    h = eq_16_147[2]
+    h = HATTED
     A = _A_simplified(h)
     A3 = A.extract([1, 2, 3], [1, 2, 3])
     A2 = A3.extract([0, 1], [0, 1]).subs(Theta0, 0)
@@ -185,9 +185,7 @@ def phugoid():
     M_u = 0 and |M_q Z_w| << |M_w U0| (16.224) it is 16.225; its characteristic polynomial gives
     16.227a; Z_u = -(qbar S / m U0) 2 C_L, X_u = -(qbar S / m U0) 2 C_D and lift = weight give
     16.229-16.232 (Lanchester)."""
-    from .printed import eq_16_147
-
-    h = eq_16_147[2]
+    h = HATTED
     A = _A_simplified(h).subs(Theta0, 0)
     u_ = sp.Symbol("u")
     rows = A.extract([1, 2], [0, 1, 2])  # w_dot = 0 and q_dot = 0 rows, columns (u, w, q)

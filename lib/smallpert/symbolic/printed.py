@@ -14,8 +14,14 @@ from __future__ import annotations
 
 import sympy as sp
 
+from . import mass_matrix as mm
 from . import rigid_body as rb
+from . import symbols as sy
+from . import thrust as th
+from .aero import partial as P_
+from .aero import var_symbol as v_
 from .linearize import PERT, REF
+from .symbols import HATTED
 
 C, S, T = sp.cos, sp.sin, sp.tan
 m, g, Ixx, Iyy, Izz, Ixz = rb.m, rb.g, rb.Ixx, rb.Iyy, rb.Izz, rb.Ixz
@@ -241,7 +247,6 @@ eq_16_70 = [_M0 / _U0p * sp.Symbol("f_M"), sp.Symbol("f_beta") / _U0p, sp.Symbol
 
 
 def _eq_16_71():
-    from .aero import partial as P_, var_symbol as v_
     return [
         P_("X_A", "u") * v_("u") + P_("X_A", "w") * v_("w") + P_("X_A", "delta_e") * v_("delta_e"),
         P_("Y_A", "v") * v_("v") + P_("Y_A", "p") * v_("p") + P_("Y_A", "r") * v_("r")
@@ -275,7 +280,6 @@ bryan_examples = _bryan_examples()
 
 # --- 16.4 ----------------------------------------------------------------------------------------------
 def _thrust_printed():
-    from . import thrust as th
     CT0 = th.CT_at_trim()
     return {
         # 16.77a, last member, with C_T|0 of 16.77c
@@ -298,7 +302,6 @@ eq_16_79 = {"constant_power": (-3, -3), "constant_thrust": (-2, -2),
 
 # --- 16.5 ----------------------------------------------------------------------------------------------
 def _sep():
-    from . import mass_matrix as mm
     Zw, Mw = mm.Zwdot, mm.Mwdot
     Sp, Cp, St, Ct, Sps, Cps = S(rb.Phi), C(rb.Phi), S(rb.Theta), C(rb.Theta), S(rb.Psi), C(rb.Psi)
     U_, V_, W_, P_, Q_, R_ = rb.U, rb.V, rb.W, rb.P, rb.Q, rb.R
@@ -365,11 +368,7 @@ separation = _sep()
 
 def _eq_16_147():
     """16.147b-c in the hatted derivatives (16.147d-e), state (u, w, q, theta)."""
-    h = {k: sp.Symbol(f"\\hat{{{v}}}", real=True) for k, v in {
-        "Xu": "X_u", "Xw": "X_w", "XdT": "X_{\\delta_T}", "Xde": "X_{\\delta_e}",
-        "Zu": "Z_u", "Zw": "Z_w", "Zq": "Z_q", "Zwdot": "Z_{\\dot{w}}", "ZdT": "Z_{\\delta_T}", "Zde": "Z_{\\delta_e}",
-        "Mu": "\\mathcal{M}_u", "Mw": "\\mathcal{M}_w", "Mq": "\\mathcal{M}_q", "Mwdot": "\\mathcal{M}_{\\dot{w}}",
-        "MdT": "\\mathcal{M}_{\\delta_T}", "Mde": "\\mathcal{M}_{\\delta_e}"}.items()}
+    h = dict(HATTED)
     k = h["Mwdot"] / (1 - h["Zwdot"])  # kappa-hat, 16.147e
     one = 1 - h["Zwdot"]
     ct, st = C(Theta0), S(Theta0)
@@ -393,14 +392,12 @@ eq_16_147 = _eq_16_147()
 
 def _modes():
     """Sections 16.6-16.7 as printed (16.116-16.137, 16.200, 16.203, 16.213-16.232), with the
-    symbols of :mod:`smallpert.symbolic.modes_algebra`; hatted derivatives as in 16.147."""
-    from . import modes_algebra as ma
-
-    s, sig, om, z, wn = ma.s, ma.sigma, ma.omega, ma.zeta, ma.omega_n
+    symbols of :mod:`smallpert.symbolic.symbols`; hatted derivatives as in 16.147."""
+    s, sig, om, z, wn = sy.s, sy.sigma, sy.omega, sy.zeta, sy.omega_n
     h = eq_16_147[2]
     Za, Ma, Mad = sp.symbols("Z_alpha M_alpha M_alphadot", real=True)
     qbar, S_, m_, CL, CD = sp.symbols("qbar S m C_L C_D", positive=True)
-    t = ma.t
+    t = sy.t
     D = -h["Mw"] * U0 + h["Mq"] * h["Zw"]
     out = {
         "16.116": sp.cos(sp.atan(om / sig)),

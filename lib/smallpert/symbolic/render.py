@@ -1,7 +1,9 @@
 """Render derived equations as LaTeX with their 16.xx number, and check them against print.
 
+>>> import sympy as sp
 >>> from smallpert.symbolic.render import check_equal
->>> check_equal(x + x, 2 * x)            # doctest: +SKIP
+>>> x = sp.Symbol("x")
+>>> check_equal(x + x, 2 * x)
 True
 
 :func:`check_equal` is the assertion every chapter and test uses: it simplifies
