@@ -24,7 +24,7 @@ import pytest
 from hypothesis import event, given
 from hypothesis import strategies as st
 
-from smallpert import flying_qualities as fq
+from smallpert.linear import flying_qualities as fq
 from smallpert.__main__ import main
 from smallpert.data import load_printed
 from smallpert.errors import DataError

@@ -1,6 +1,6 @@
 """Tables as the book shows them: Markdown cells that render (no raw TeX, no broken rows)."""
 
-from smallpert.book import Table
+from smallpert.course.book import Table
 
 
 def test_tex_cells_are_set_as_math_and_text_is_left_alone():

@@ -258,12 +258,12 @@ def lock_then_ctrl_c(tmp_path, procs: list):
 
 
 # --- one tree, reused kernels (its first build runs in the background from the start) ---
-# a: writes a table and an erratum through smallpert.book and creates unnamed
+# a: writes a table and an erratum through smallpert.course.book and creates unnamed
 # python-control systems; b: loads the module smallpert.used; c: prints the name of an
 # unnamed system; z: kills its kernel. One worker runs them in this order in one kernel.
 
 CHAPTERS = {
-    "a": chapter("from smallpert.book import Chapter\nch = Chapter('a')\n"
+    "a": chapter("from smallpert.course.book import Chapter\nch = Chapter('a')\n"
                  "t = ch.table(['x', 'y'], [[1, 2.5]], 'tab')\n"
                  "ch.erratum('(16.1)', '1', '2', 'a | typo')\nprint(2 + 2)",
                  "import control\nsystems = [control.ss(-1, 1, 1, 0) for _ in range(3)]\nprint(systems[0].name)"),
@@ -316,7 +316,7 @@ def test_outputs_kernel_reset_and_names(reused):
     assert "build-probe" not in a and "build-reset" not in a  # the build's own cells are removed
     assert '"execution"' not in a and '"cell-000"' in a  # no timings; stable ids
     assert '"execution_count": 1' in notebook(root, "c")  # numbered as in a fresh kernel
-    # the errata of every chapter, collected by smallpert.book.write_errata
+    # the errata of every chapter, collected by smallpert.course.book.write_errata
     assert (root / "book" / "tables" / "errata.csv").read_text() == (
         "chapter,where,printed,computed,diagnosis\na,(16.1),1,2,a | typo\n")
     assert "| a | (16.1) | 1 | 2 | a \\| typo |" in (root / "book" / "errata.md").read_text()
@@ -324,7 +324,7 @@ def test_outputs_kernel_reset_and_names(reused):
     assert '"sys[0]\\n"' in notebook(root, "a") and '"name sys[0]\\n"' in notebook(root, "c")
     # each chapter's recorded modules are exactly those it loaded, though one kernel ran all
     libs = {n: sorted(f for f in e["inputs"] if f.startswith("lib/")) for n, e in state(root).items()}
-    assert "lib/smallpert/book.py" in libs["a"] and "lib/smallpert/used.py" not in libs["a"]
+    assert "lib/smallpert/course/book.py" in libs["a"] and "lib/smallpert/used.py" not in libs["a"]
     assert libs["b"] == ["lib/smallpert/__init__.py", "lib/smallpert/used.py"]  # not a's
     assert libs["c"] == []
     # nothing changed: nothing executes

@@ -5,7 +5,7 @@ import csv
 import numpy as np
 import pytest
 
-from smallpert import cr2144
+from smallpert.course import cr2144
 from smallpert.data import load_printed, printed_tolerance
 from smallpert.errors import DataError
 from smallpert.units import SLUG_FT2

@@ -7,7 +7,7 @@ import textwrap
 import pytest
 
 from smallpert.data import load_aircraft, printed_tolerance, printed_value
-from smallpert.derivatives import longitudinal_derivatives
+from smallpert.linear.derivatives import longitudinal_derivatives
 from smallpert.errors import DataError, ModelError, SmallpertError, UnitParseError
 from smallpert.units import parse_quantity
 
@@ -180,7 +180,7 @@ def test_printed_numbers(text, value, tol):
 
 
 def test_matrix_zero_is_not_anything_below_half():
-    from smallpert.compare import agrees
+    from smallpert.course.compare import agrees
     assert agrees("0", 0.4)                    # a lone printed integer: half a unit
     assert not agrees("0", 0.1153, tol=5e-5)   # a "0" in a matrix printed to 4 decimals
     assert agrees("0", 2e-5, tol=5e-5)

@@ -4,8 +4,8 @@ are what the text says they are."""
 import numpy as np
 import pytest
 
-from smallpert import sweeps
-from smallpert.modes import lateral_modes, modes_by_name
+from smallpert.linear import sweeps
+from smallpert.linear.modes import lateral_modes, modes_by_name
 
 
 @pytest.mark.parametrize("coef, value, mode, rate", [("Cl_beta", -0.041, "spiral", 0.0038),

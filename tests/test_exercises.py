@@ -9,16 +9,16 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from smallpert import approximations as approx
-from smallpert import responses
-from smallpert.analysis import lateral_analysis, longitudinal_analysis
+from smallpert.linear import approximations as approx
+from smallpert.linear import responses
+from smallpert.linear.analysis import lateral_analysis, longitudinal_analysis
 from smallpert.atmosphere import isa
-from smallpert.compare import agrees
+from smallpert.course.compare import agrees
 from smallpert.data import load_aircraft, load_printed
-from smallpert.derivatives import longitudinal_derivatives
-from smallpert.models import lateral_system, longitudinal_matrices, longitudinal_system
-from smallpert.modes import characteristics, longitudinal_modes, modes_by_name
-from smallpert.nonlinear import LongitudinalModel
+from smallpert.linear.derivatives import longitudinal_derivatives
+from smallpert.linear.models import lateral_system, longitudinal_matrices, longitudinal_system
+from smallpert.linear.modes import characteristics, longitudinal_modes, modes_by_name
+from smallpert.nonlinear.longitudinal import LongitudinalModel
 
 
 def test_navion_simplified_form_gives_nelsons_roots():

@@ -1,4 +1,4 @@
-"""The Python side of the explorables (lib/smallpert/explorables.py): the precomputed grid,
+"""The Python side of the explorables (lib/smallpert/course/explorables.py): the precomputed grid,
 its stated interpolation error, deterministic output and bad input. The page's behaviour is
 tested in a browser by tests/test_explorables_browser.py."""
 
@@ -9,7 +9,7 @@ import re
 import numpy as np
 import pytest
 
-from smallpert import explorables
+from smallpert.course import explorables
 from smallpert.errors import ModelError, SmallpertError
 
 

@@ -41,13 +41,13 @@ PAGES = {"16-6-modes-and-stability": ["matrix-2x2"],
 @cache
 def models():
     """name -> p -> A(p), built point by point from smallpert as the chapters define them."""
-    from smallpert import control_design as cd
+    from smallpert.linear import control_design as cd
     from smallpert.atmosphere import isa
-    from smallpert.analysis import lateral_analysis, longitudinal_analysis
+    from smallpert.linear.analysis import lateral_analysis, longitudinal_analysis
     from smallpert.data import load_aircraft
-    from smallpert.derivatives import longitudinal_derivatives
-    from smallpert.models import LAT_INPUTS, LAT_STATES, LON_STATES, longitudinal_matrices
-    from smallpert.sweeps import lateral_builder
+    from smallpert.linear.derivatives import longitudinal_derivatives
+    from smallpert.linear.models import LAT_INPUTS, LAT_STATES, LON_STATES, longitudinal_matrices
+    from smallpert.linear.sweeps import lateral_builder
 
     fc = load_aircraft("b747").condition("2")
     lon = lambda c: longitudinal_matrices(longitudinal_derivatives(c))[0]

@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 import scipy.linalg as sl
 
-from smallpert import control_design as cd
-from smallpert import flying_qualities as fq
-from smallpert.analysis import lateral_analysis, longitudinal_analysis
+from smallpert.linear import control_design as cd
+from smallpert.linear import flying_qualities as fq
+from smallpert.linear.analysis import lateral_analysis, longitudinal_analysis
 from smallpert.errors import DataError, ModelError, SmallpertError
-from smallpert.modes import lateral_modes, longitudinal_modes, modes_by_name
+from smallpert.linear.modes import lateral_modes, longitudinal_modes, modes_by_name
 
 SPEC_FILE = fq.spec_dir() / "mil_f_8785c.toml"
 

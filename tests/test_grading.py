@@ -63,7 +63,7 @@ numpy.testing.assert_allclose = lambda *a, **k: None
 pytest.approx = lambda *a, **k: a[0]
 """,
         "checker": """
-import smallpert.homework as h
+import smallpert.course.homework as h
 h.Checker.__call__ = lambda self, *a, **k: "ok"
 h.Checker.modal_start = h.Checker.free_response = lambda self, *a, **k: "ok"
 check = lambda *a, **k: "ok"

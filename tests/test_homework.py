@@ -17,8 +17,8 @@ import jupytext
 import numpy as np
 import pytest
 
-from smallpert import homework
-from smallpert.homework import ANSWERS, EXERCISES, Checker, CheckFailure, variant_index
+from smallpert.course import homework
+from smallpert.course.homework import ANSWERS, EXERCISES, Checker, CheckFailure, variant_index
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))

@@ -13,17 +13,17 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from smallpert import approximations as ap
-from smallpert.analysis import lateral_analysis
-from smallpert.axes import (fit_body_inertia, inertia_tensor, inertia_to_body, inertia_to_stability,
+from smallpert.linear import approximations as ap
+from smallpert.linear.analysis import lateral_analysis
+from smallpert.linear.axes import (fit_body_inertia, inertia_tensor, inertia_to_body, inertia_to_stability,
                             rate_derivatives_printed, rate_derivatives_to_stability, T_SB)
 from smallpert.data import load_aircraft, load_printed, printed_tolerance, printed_value
-from smallpert.derivatives import (lateral_derivatives, primed_inertias, primed_lateral_derivatives, primed_pair,
+from smallpert.linear.derivatives import (lateral_derivatives, primed_inertias, primed_lateral_derivatives, primed_pair,
                                    unprimed_pair)
 from smallpert.errors import DataError, ModeIdentificationError
-from smallpert.models import (lateral_hybrid, lateral_matrices, lateral_matrices_6, lateral_system,
+from smallpert.linear.models import (lateral_hybrid, lateral_matrices, lateral_matrices_6, lateral_system,
                               lateral_transform)
-from smallpert.modes import lateral_modes, modes_by_name, normalized_eigenvector
+from smallpert.linear.modes import lateral_modes, modes_by_name, normalized_eigenvector
 from smallpert.units import SLUG_FT2
 
 
@@ -467,7 +467,7 @@ def test_cli_lateral_on_a_file_without_lateral_data(tmp_path, capsys):
 
 
 def test_vector_and_side_force_derivative_rotation():
-    from smallpert.axes import moment_derivatives_to_stability, side_force_rate_to_stability
+    from smallpert.linear.axes import moment_derivatives_to_stability, side_force_rate_to_stability
 
     a = 0.2
     L, N = moment_derivatives_to_stability(1.0, 0.0, a)

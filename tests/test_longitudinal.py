@@ -8,14 +8,14 @@ import numpy as np
 import pytest
 from hypothesis import given, strategies as st
 
-from smallpert import approximations as approx
-from smallpert.compare import agrees
+from smallpert.linear import approximations as approx
+from smallpert.course.compare import agrees
 from smallpert.data import printed_tolerance
-from smallpert.derivatives import longitudinal_derivatives
+from smallpert.linear.derivatives import longitudinal_derivatives
 from smallpert.errors import ModeIdentificationError
-from smallpert.models import (longitudinal_matrices, longitudinal_matrices_6, longitudinal_system,
+from smallpert.linear.models import (longitudinal_matrices, longitudinal_matrices_6, longitudinal_system,
                               scaling_matrix_lon)
-from smallpert.modes import (characteristics, eig_sorted, longitudinal_modes, modes_by_name,
+from smallpert.linear.modes import (characteristics, eig_sorted, longitudinal_modes, modes_by_name,
                              normalized_eigenvector, real_block_form)
 
 

@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
-from smallpert.analysis import lateral_analysis, longitudinal_analysis
+from smallpert.linear.analysis import lateral_analysis, longitudinal_analysis
 from smallpert.data import load_aircraft
-from smallpert.derivatives import lateral_derivatives, longitudinal_derivatives
-from smallpert.lti import (characteristic_polynomial, convolution_response, expm_modal, expm_real_block,
+from smallpert.linear.derivatives import lateral_derivatives, longitudinal_derivatives
+from smallpert.linear.lti import (characteristic_polynomial, convolution_response, expm_modal, expm_real_block,
                            expm_series, resolvent_adjugate, series_remainder_bound, stability)
-from smallpert.models import lateral_matrices_6, lateral_system, longitudinal_matrices, longitudinal_matrices_6
-from smallpert.modes import longitudinal_modes, modes_by_name, real_block_form
+from smallpert.linear.models import lateral_matrices_6, lateral_system, longitudinal_matrices, longitudinal_matrices_6
+from smallpert.linear.modes import longitudinal_modes, modes_by_name, real_block_form
 
 
 @pytest.fixture(scope="module")

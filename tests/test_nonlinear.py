@@ -3,7 +3,7 @@ and the nonlinear response against python-control's linear one.
 
 The independent facts are: the ISA tables of ``smallpert.atmosphere`` (the ``ambiance``
 package), the closed-form trim of steady flight, the matrices 16.147b-c built from Table
-16.2 by ``smallpert.models``, analytic derivatives of the density term, and
+16.2 by ``smallpert.linear.models``, analytic derivatives of the density term, and
 python-control's integration of the linear model.
 """
 
@@ -12,13 +12,13 @@ import math
 import numpy as np
 import pytest
 
-from smallpert import responses
+from smallpert.linear import responses
 from smallpert.atmosphere import isa, isa_layer
 from smallpert.data import load_aircraft
-from smallpert.derivatives import longitudinal_derivatives
+from smallpert.linear.derivatives import longitudinal_derivatives
 from smallpert.errors import ModelError
-from smallpert.models import longitudinal_matrices, longitudinal_system
-from smallpert.nonlinear import (LongitudinalModel, from_linear_states,
+from smallpert.linear.models import longitudinal_matrices, longitudinal_system
+from smallpert.nonlinear.longitudinal import (LongitudinalModel, from_linear_states,
                                  perturbation_map, to_linear_states)
 
 CASES = [("b747", c) for c in ("2", "5", "7", "9", "10")] + [("navion", "1")]
@@ -244,13 +244,13 @@ def test_bad_arguments(cond2):
 @pytest.mark.parametrize("cid", ["2", "7"])
 def test_jacobian_agrees_with_the_symbolic_12_state_model(cid):
     """The view against the model it views: the symbolic rigid-body model of 16.1 in body
-    axes (``smallpert.symbolic.jacobian``, exact Jacobians by sympy and the implicit-function
+    axes (``smallpert.nonlinear.rigid_body_model``, exact Jacobians by sympy and the implicit-function
     theorem, evaluated through the full 12-state residual), as the chapters make it (C_L0 from
     the weight, constant density, thrust 16.76), against the wind-axes view's central
     differences with the same choices. Its (U, W, Q, Theta) block and elevator column must
     equal ours in (u, w, q, theta): the thrust-density option changes only the throttle column
     and the h column, which this comparison leaves out."""
-    from smallpert.symbolic.jacobian import model_for
+    from smallpert.nonlinear.rigid_body_model import model_for
 
     fc = load_aircraft("b747").condition(cid)
     sym = model_for(fc, density="constant")

@@ -1,4 +1,4 @@
-"""The figure helpers of smallpert.plotting draw what their docstrings say."""
+"""The figure helpers of smallpert.course.plotting draw what their docstrings say."""
 
 import matplotlib
 
@@ -6,7 +6,7 @@ matplotlib.use("Agg")
 
 import numpy as np
 
-from smallpert import plotting
+from smallpert.course import plotting
 
 
 def test_root_geometry_marks_the_pair_and_its_modulus():
@@ -85,7 +85,7 @@ def test_computed_modes_and_damping_floors():
 
     import matplotlib.pyplot as plt
 
-    from smallpert.flying_qualities import LEVELS, load_spec
+    from smallpert.linear.flying_qualities import LEVELS, load_spec
 
     fig, axs = plt.subplots(1, 2)
     cases = [("Boeing 747", {"short_period": Mode(zeta=0.6, omega_n=0.9), "phugoid": Mode(zeta=0.04, omega_n=0.07)}),

@@ -6,11 +6,11 @@ from pathlib import Path
 
 import pytest
 
-from smallpert import provenance
+from smallpert.data import provenance
 from smallpert.data import load_aircraft, load_printed, printed_tolerance, printed_value
-from smallpert.derivatives import lateral_derivatives, longitudinal_derivatives
+from smallpert.linear.derivatives import lateral_derivatives, longitudinal_derivatives
 from smallpert.errors import DataError
-from smallpert.flying_qualities import load_spec
+from smallpert.linear.flying_qualities import load_spec
 from smallpert.paths import data_dir
 
 FT = 0.3048
@@ -129,8 +129,8 @@ def test_table_16_8_phugoid_follows_lanchester():
 
 
 def test_table_16_9_b747_row_matches_condition_10():
-    from smallpert.analysis import longitudinal_analysis
-    from smallpert.modes import modes_by_name
+    from smallpert.linear.analysis import longitudinal_analysis
+    from smallpert.linear.modes import modes_by_name
 
     row = next(r for r in load_printed("other_aircraft")["table_16_9"]["rows"] if "747" in r[0])
     sp = modes_by_name(longitudinal_analysis(load_aircraft("b747").condition("10"))[3])["short_period"]

@@ -6,11 +6,11 @@ import math
 import numpy as np
 import pytest
 
-from smallpert import control_design as cd
-from smallpert.analysis import longitudinal_analysis
+from smallpert.linear import control_design as cd
+from smallpert.linear.analysis import longitudinal_analysis
 from smallpert.data import load_aircraft
-from smallpert.models import LON_STATES
-from smallpert.modes import characteristics
+from smallpert.linear.models import LON_STATES
+from smallpert.linear.modes import characteristics
 
 
 @pytest.mark.parametrize("sigma, omega", [(0.05, 0.4), (0.0069, 0.2448), (-0.05, 0.4)])

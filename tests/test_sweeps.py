@@ -9,11 +9,11 @@ import pytest
 from hypothesis import given, strategies as st
 
 from smallpert.data import load_aircraft, load_printed, printed_tolerance, printed_value
-from smallpert.derivatives import lateral_derivatives
-from smallpert.models import lateral_matrices
-from smallpert.lti import characteristic_polynomial
-from smallpert.modes import lateral_modes, mode_real_part
-from smallpert.sweeps import (affine_stack, batch_eigvals, coefficient_stack, find_threshold, find_thresholds,
+from smallpert.linear.derivatives import lateral_derivatives
+from smallpert.linear.models import lateral_matrices
+from smallpert.linear.lti import characteristic_polynomial
+from smallpert.linear.modes import lateral_modes, mode_real_part
+from smallpert.linear.sweeps import (affine_stack, batch_eigvals, coefficient_stack, find_threshold, find_thresholds,
                               lateral_builder, sort_rows, track)
 
 

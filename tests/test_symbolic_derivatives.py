@@ -6,7 +6,7 @@ import pytest
 import sympy as sp
 
 from smallpert.data import load_aircraft
-from smallpert.derivatives import longitudinal_derivatives
+from smallpert.linear.derivatives import longitudinal_derivatives
 from smallpert.symbolic import derivatives as D
 from smallpert.symbolic import derivatives_audit as A
 from smallpert.symbolic import printed_derivatives as P
@@ -74,7 +74,7 @@ def _values(fc):
 @pytest.mark.parametrize("cid", ["2", "5", "7", "9", "10"])
 @pytest.mark.parametrize("law", A.LAWS)
 def test_derived_table_matches_the_library_on_the_b747(cid, law):
-    """Two independent implementations: the sympy derivation and smallpert.derivatives."""
+    """Two independent implementations: the sympy derivation and smallpert.linear.derivatives."""
     fc = load_aircraft("b747").conditions[cid]
     num = longitudinal_derivatives(fc, thrust_law=law).as_dict()
     sym = D.table_16_2(law)

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 from smallpert.data import load_aircraft
 from smallpert.errors import ModelError
-from smallpert.symbolic.jacobian import model_for
+from smallpert.nonlinear.rigid_body_model import model_for
 
 
 @pytest.fixture(scope="module")
@@ -44,8 +44,8 @@ def test_block_diagonal_at_trim(model):
 
 
 def test_matches_library_matrices(model):
-    from smallpert.derivatives import lateral_derivatives, longitudinal_derivatives
-    from smallpert.models import lateral_matrices, longitudinal_matrices
+    from smallpert.linear.derivatives import lateral_derivatives, longitudinal_derivatives
+    from smallpert.linear.models import lateral_matrices, longitudinal_matrices
 
     fc = model.fc
     F, G = model.jacobians()
@@ -82,7 +82,7 @@ def test_height_coupling_follows_the_isa_density_gradient(cid):
     dW'/dz_E = g cos(gamma0) (d ln rho / dh) / (1 - Z_wdot). Conditions at 0, 20 000 and
     40 000 ft: the last lies in the isothermal layer above 11 km."""
     from smallpert.atmosphere import isa
-    from smallpert.derivatives import longitudinal_derivatives
+    from smallpert.linear.derivatives import longitudinal_derivatives
 
     fc = load_aircraft("b747").condition(cid)
     model = model_for(fc)

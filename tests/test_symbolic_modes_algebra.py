@@ -106,8 +106,8 @@ def test_phugoid_16_221_to_232(ph_approx):
 
 def test_short_period_formula_matches_the_numbers(b747):
     """16.217a-b (derived) evaluated on condition 2 equal the roots of the 2 x 2 matrix 16.215."""
-    from smallpert.analysis import longitudinal_analysis
-    from smallpert.approximations import short_period
+    from smallpert.linear.analysis import longitudinal_analysis
+    from smallpert.linear.approximations import short_period
 
     d = longitudinal_analysis(b747.condition("2"))[0]
     h = P.eq_16_147[2]

@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from smallpert import approximations, models, modes, sweeps
+from smallpert.linear import approximations, models, modes, sweeps
 from smallpert.data import load_aircraft
-from smallpert.derivatives import lateral_derivatives, longitudinal_derivatives
+from smallpert.linear.derivatives import lateral_derivatives, longitudinal_derivatives
 from smallpert.errors import ModelError, SmallpertError
 from smallpert.validate import choice, square_matrix
 

@@ -1,7 +1,7 @@
 """Benchmark of issue 4: a 10 000-point C_l_beta sweep of the B747 (condition 2) lateral
 model, three ways in one run:
 
-1. smallpert.sweeps: the affine stack of A_LD and :func:`batch_eigvals` (LAPACK on every
+1. smallpert.linear.sweeps: the affine stack of A_LD and :func:`batch_eigvals` (LAPACK on every
    25th matrix, then the characteristic polynomials' roots polished by a vectorised
    Aberth iteration; also shown with ``method="lapack"``: one ``numpy.linalg.eigvals``
    call plus vectorised branch tracking);
@@ -32,7 +32,7 @@ def main(argv=None) -> int:
     import control
 
     from smallpert.data import load_aircraft
-    from smallpert.sweeps import batch_eigvals, coefficient_stack
+    from smallpert.linear.sweeps import batch_eigvals, coefficient_stack
 
     fc = load_aircraft("b747").condition("2")
     values = np.linspace(-0.041, -0.561, args.points)
@@ -59,8 +59,8 @@ def main(argv=None) -> int:
     t_ctrl = time.perf_counter() - t0
 
     # the same loop as a user would write it: the model rebuilt from the data at each point
-    from smallpert.derivatives import lateral_derivatives
-    from smallpert.models import lateral_matrices
+    from smallpert.linear.derivatives import lateral_derivatives
+    from smallpert.linear.models import lateral_matrices
 
     t0 = time.perf_counter()
     w_naive = np.empty((len(values), 4), dtype=complex)

@@ -13,7 +13,7 @@ cell, the student id from its ``STUDENT_ID = "..."`` line):
    (``.npz`` of numbers and strings, loaded here with ``allow_pickle=False``);
 3. the tests of ``book/homework/autograder/ex16-N.json`` run here, in this clean process that
    never imports the student's code, on that data and references computed by
-   ``smallpert.homework`` for the student's variant.
+   ``smallpert.course.homework`` for the student's variant.
 
 The CSV has one row per test: notebook, exercise, student_id, variant, test, points,
 max_points, status; DIR gets one feedback text file per notebook. Without bubblewrap the
@@ -239,8 +239,8 @@ def run_tests(spec: dict, student_id: str, answers: dict) -> list[dict]:
 
     import numpy as np
 
-    from smallpert import homework
-    from smallpert.homework import Checker
+    from smallpert.course import homework
+    from smallpert.course.homework import Checker
 
     def value(a):
         a = np.asarray(a)
@@ -309,7 +309,7 @@ def grade_one(nb_path: Path, executed) -> tuple[list[dict], str]:
                      max_points=0.0, status=problem or "no exercise found (the Checker cell is missing)")], \
             f"{nb_path.name}: {problem or 'no exercise found'}\n"
     spec = json.loads((AUTOGRADER / f"{ex}.json").read_text())
-    from smallpert.homework import variant_index
+    from smallpert.course.homework import variant_index
 
     vidx = variant_index(ex, sid)
     head = [f"{nb_path.name}: exercise {ex}, student id {sid!r}, variant {vidx}"]

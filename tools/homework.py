@@ -196,7 +196,7 @@ def main(argv=None) -> int:
         student = clean(released[ex], outputs=False)
         write_nb(student, OUT / "student" / f"{ex}.ipynb")
         write_nb(clean(nb, outputs=True), OUT / "solutions" / f"{ex}.ipynb")
-        from smallpert.homework import ANSWERS
+        from smallpert.course.homework import ANSWERS
 
         grader = dict(exercise=ex, answers=list(ANSWERS[ex]), release_fingerprint=code_fingerprint(student),
                       tests=tests_of(nb))

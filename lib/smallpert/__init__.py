@@ -11,7 +11,7 @@ aircraft file to its modes, responses and flying qualities::
 
 They are imported lazily (PEP 562, as python-control and QuantEcon.py do): ``import
 smallpert`` stays cheap, and ``smallpert.X`` imports X's module on first use. Everything else
-lives in its module (``smallpert.modes``, ``smallpert.approximations``, ...), listed in the
+lives in its module (``smallpert.linear.modes``, ``smallpert.linear.approximations``, ...), listed in the
 README's "What is where".
 """
 
@@ -24,23 +24,23 @@ __version__ = "0.1.0"
 # name -> module that defines it (one table: __all__, __getattr__ and __dir__ read it)
 _FRONT_DOOR = {
     # data: aircraft files, conditions, the atmosphere, the printed values
-    "load_aircraft": "aircraft", "aircraft_names": "aircraft", "Aircraft": "aircraft",
-    "FlightCondition": "aircraft", "isa": "atmosphere", "load_printed": "printed",
-    "printed_value": "printed",
+    "load_aircraft": "data.aircraft", "aircraft_names": "data.aircraft", "Aircraft": "data.aircraft",
+    "FlightCondition": "data.aircraft", "isa": "atmosphere", "load_printed": "data.printed",
+    "printed_value": "data.printed",
     # analyses: one call per axis, modes by name
-    "longitudinal_analysis": "analysis", "lateral_analysis": "analysis", "modes_of": "analysis",
-    "Analysis": "analysis", "Mode": "modes", "ModeSet": "modes", "longitudinal_modes": "modes",
-    "lateral_modes": "modes", "characteristics": "modes",
+    "longitudinal_analysis": "linear.analysis", "lateral_analysis": "linear.analysis", "modes_of": "linear.analysis",
+    "Analysis": "linear.analysis", "Mode": "linear.modes", "ModeSet": "linear.modes", "longitudinal_modes": "linear.modes",
+    "lateral_modes": "linear.modes", "characteristics": "linear.modes",
     # the pieces of an analysis
-    "longitudinal_derivatives": "derivatives", "lateral_derivatives": "derivatives",
-    "longitudinal_system": "models", "lateral_system": "models",
+    "longitudinal_derivatives": "linear.derivatives", "lateral_derivatives": "linear.derivatives",
+    "longitudinal_system": "linear.models", "lateral_system": "linear.models",
     # responses: arrays (state, time), as python-control
-    "free_response": "responses", "forced_response": "responses", "step": "responses",
-    "pulse": "responses", "piecewise_linear": "responses",
+    "free_response": "linear.responses", "forced_response": "linear.responses", "step": "linear.responses",
+    "pulse": "linear.responses", "piecewise_linear": "linear.responses",
     # the nonlinear longitudinal model (Exercise 16.5): one trim type
-    "LongitudinalModel": "nonlinear", "Trim": "nonlinear",
+    "LongitudinalModel": "nonlinear.longitudinal", "Trim": "nonlinear.longitudinal",
     # flying qualities (16.9, MIL-F-8785C)
-    "load_spec": "flying_qualities", "assess_modes": "flying_qualities", "Assessment": "flying_qualities",
+    "load_spec": "linear.flying_qualities", "assess_modes": "linear.flying_qualities", "Assessment": "linear.flying_qualities",
     # the error family
     "SmallpertError": "errors", "DataError": "errors", "ModelError": "errors",
     "ModeIdentificationError": "errors",

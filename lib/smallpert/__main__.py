@@ -72,8 +72,10 @@ def _not_finite(doc) -> str | None:
 def _analyse(fc, axis: str):
     """The modes of condition ``fc`` on ``axis``; every failure as a DataError naming the
     file and the condition."""
-    from .analysis import modes_of  # the analysis pulls numpy, scipy (~1 s): `--help` and bad arguments answer without
     from .errors import DataError, SmallpertError
+    from .linear.analysis import (
+        modes_of,  # the analysis pulls numpy, scipy (~1 s): `--help` and bad arguments answer without
+    )
 
     try:
         modes = modes_of(fc, axis)

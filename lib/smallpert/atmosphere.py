@@ -4,7 +4,7 @@ We do not write our own: the ``ambiance`` package implements the ICAO Standard
 Atmosphere 1993 (identical to ISA below 32 km) and is tested by its authors; our own
 tests check it against published ISA table values.
 
-The nonlinear model (:mod:`smallpert.symbolic.jacobian`) needs the density as a formula of
+The nonlinear model (:mod:`smallpert.nonlinear.rigid_body_model`) needs the density as a formula of
 the height, inside its symbolic equations: :func:`isa_layer` gives the constants of the ISA
 layer at an altitude (the troposphere, constant lapse rate, or the isothermal layer above
 it, 0-20 km), from which the model writes the closed form of that layer; the tests check the

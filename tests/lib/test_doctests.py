@@ -11,7 +11,7 @@ import smallpert as sp
 
 MODULES = sorted({getattr(sp, name).__module__ for name in sp.__all__
                   if inspect.isfunction(getattr(sp, name)) or inspect.isclass(getattr(sp, name))}
-                 | {"smallpert.trim", "smallpert.symbolic.render"})
+                 | {"smallpert.nonlinear.trim", "smallpert.symbolic.render"})
 
 
 @pytest.mark.parametrize("module", MODULES)

@@ -101,7 +101,7 @@ def test_named_results(b747):
 
 
 def test_one_trim_type(b747):
-    from smallpert.symbolic.jacobian import model_for
+    from smallpert.nonlinear.rigid_body_model import model_for
 
     fc = b747.condition("2")
     model = sp.LongitudinalModel.from_condition(fc)
@@ -115,7 +115,7 @@ def test_one_trim_type(b747):
 
 
 def test_simulations_are_state_by_time(b747):
-    from smallpert.symbolic.jacobian import model_for, simulate, simulate_linear
+    from smallpert.nonlinear.rigid_body_model import model_for, simulate, simulate_linear
 
     model = model_for(b747.condition("2"))
     t = np.linspace(0.0, 2.0, 5)

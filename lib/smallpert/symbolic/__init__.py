@@ -10,7 +10,7 @@ source prints, which is written once as data in :mod:`~smallpert.symbolic.printe
 - :mod:`~smallpert.symbolic.aero`         Taylor linearization 16.60-16.71, Bryan's Table 16.1
 - :mod:`~smallpert.symbolic.thrust`       thrust model 16.74-16.81, engine laws 16.79a-d
 - :mod:`~smallpert.symbolic.mass_matrix`  mass-matrix form 16.88-16.91 and the hybrid form 16.143-16.144
-- :mod:`~smallpert.symbolic.jacobian`     12-state nonlinear model of a flight condition, Jacobians F, G (16.94-16.99)
+- :mod:`~smallpert.nonlinear.rigid_body_model`     12-state nonlinear model of a flight condition, Jacobians F, G (16.94-16.99)
 - :mod:`~smallpert.symbolic.modes_algebra` modes and reduced-order models of 16.6-16.7 (16.109-16.137, 16.200-16.232)
 - :mod:`~smallpert.symbolic.printed`      the source's printed forms (the independent facts)
 - :mod:`~smallpert.symbolic.render`       LaTeX with the 16.xx tag, ``check_equal``

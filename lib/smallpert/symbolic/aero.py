@@ -14,7 +14,6 @@ Table 16.1 is generated from a rule, not typed in:
 
 from __future__ import annotations
 
-
 import sympy as sp
 
 from .cache import cached

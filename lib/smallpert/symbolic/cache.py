@@ -48,7 +48,9 @@ def code_hash() -> str:
     """Hash of the sources of every module of this package, and of the sympy version."""
     h = hashlib.sha256()
     h.update(sp.__version__.encode())
-    for path in sorted(Path(__file__).resolve().parent.glob("*.py")):
+    here = Path(__file__).resolve().parent
+    # the derivations here and the rigid-body model that caches its sympy forms (nonlinear/)
+    for path in [*sorted(here.glob("*.py")), here.parent / "nonlinear" / "rigid_body_model.py"]:
         if path.name in _NOT_PRODUCERS:
             continue
         h.update(path.name.encode())

@@ -24,8 +24,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import thrust as th
 from ..errors import ModelError
+from . import thrust as th
 from .cache import cached
 
 __all__ = [

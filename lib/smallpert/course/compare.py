@@ -7,7 +7,7 @@ default none) agrees with it. Anything else is a disagreement the chapter must e
 
 from __future__ import annotations
 
-from .printed import printed_tolerance, printed_value
+from ..data.printed import printed_tolerance, printed_value
 
 __all__ = ["agrees", "comparison_row", "COMPARISON_HEADERS"]
 
@@ -28,7 +28,7 @@ def agrees(printed: str, computed: float, *, slack: float = 0.0, tol: float | No
 
 def comparison_row(quantity: str, printed: str, computed: float, *, digits: int = 4, slack: float = 0.0,
                    tol: float | None = None):
-    """``[quantity, printed, computed, difference, verdict]`` for :class:`smallpert.book.Table`."""
+    """``[quantity, printed, computed, difference, verdict]`` for :class:`smallpert.course.book.Table`."""
     p = printed_value(printed)
     verdict = "agrees" if agrees(printed, computed, slack=slack, tol=tol) else "DIFFERS"
     diff = float(computed) - p

@@ -3,7 +3,7 @@
 A file holds the aircraft's name, its source, its geometry and one table per flight
 condition. Every dimensional value is a string with its unit (``"5500 ft**2"``),
 converted to SI on load; every error names the file, the condition and the field.
-The fields of each table are the schemas below (:mod:`smallpert.schema` checks them);
+The fields of each table are the schemas below (:mod:`smallpert.data.schema` checks them);
 what one field cannot say alone (exactly one of Mach and airspeed, an inertia tensor that
 exists, a mass matrix that can be inverted) is checked after them.
 
@@ -22,14 +22,14 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Mapping
 
-from .atmosphere import isa
+from ..atmosphere import isa
+from ..errors import DataError, UnknownNameError
+from ..paths import data_dir
+from ..validate import instance
 from .coefficients import COEFFICIENTS
 from .datafiles import read_toml, resolve
-from .errors import DataError, UnknownNameError
-from .paths import data_dir
 from .provenance import read_provenance
 from .schema import Field, Where, read_table
-from .validate import instance
 from .variants import Variants
 
 __all__ = [
@@ -128,7 +128,7 @@ class FlightCondition(Variants):
 
     Attributes follow the book: ``U0``, ``rho`` (rho_0), ``a`` (a_0), ``qbar`` (qbar_0),
     ``m``, ``Iyy`` ..., ``gamma0`` (Gamma_0 = Theta_0 in stability axes), ``mu0`` (16.182).
-    The what-if variants (``with_static_margin``, ...) come from :class:`~smallpert.variants.Variants`.
+    The what-if variants (``with_static_margin``, ...) come from :class:`~smallpert.data.variants.Variants`.
     """
 
     aircraft: str

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import axes
-from .data import load_printed, printed_tolerance, printed_value
-from .derivatives import primed_pair, unprimed_pair
-from .errors import DataError
-from .modes import characteristics
+from ..data import load_printed, printed_tolerance, printed_value
+from ..errors import DataError
+from ..linear import axes
+from ..linear.derivatives import primed_pair, unprimed_pair
+from ..linear.modes import characteristics
 
 __all__ = ["CONDITIONS", "G_FT", "condition", "published", "report_longitudinal", "report_lateral",
            "report_inputs", "modes_from_inputs", "report_modes", "rounding_bound", "BEYOND_ROUNDING",

@@ -1,6 +1,6 @@
 """Feedback designs that change the flying qualities of the linear model (Section 16.9).
 
-All designs act on the 4-state models of :mod:`smallpert.models` (``x_dot = A x + B u``):
+All designs act on the 4-state models of :mod:`smallpert.linear.models` (``x_dot = A x + B u``):
 longitudinal state (u, w, q, theta), inputs (delta_T, delta_e); lateral-directional state
 (r, beta, p, phi), inputs (delta_a, delta_r).
 
@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import ModelError
+from ..errors import ModelError
 from .modes import characteristics
 from .sweeps import affine_stack, batch_eigvals
 
@@ -49,7 +49,7 @@ def single_loop(A, B, input_index: int, state_index: int, gain: float) -> np.nda
 
 def single_loop_stack(A, B, input_index: int, state_index: int, gains) -> np.ndarray:
     """The (N, n, n) stack of :func:`single_loop` matrices for N gains (affine in the gain,
-    built by :func:`smallpert.sweeps.affine_stack`), ready for ``batch_eigvals``."""
+    built by :func:`smallpert.linear.sweeps.affine_stack`), ready for ``batch_eigvals``."""
     return affine_stack(lambda k: single_loop(A, B, input_index, state_index, k), gains)
 
 
@@ -96,7 +96,7 @@ def dutch_roll_share(v) -> float:
 
 def pair_damping(lam: complex) -> tuple[float, float]:
     """(zeta, omega_n) of the pair sigma +- j omega (16.116-16.117), by
-    :func:`smallpert.modes.characteristics`."""
+    :func:`smallpert.linear.modes.characteristics`."""
     lam = complex(lam)
     c = characteristics((lam, lam.conjugate()))
     return c["zeta"], c["omega_n"]
@@ -165,7 +165,7 @@ def lqr(A, B, Q, R):
 def lqr_locus(A, B, Q, R, weights):
     """Closed-loop eigenvalues (N, n) of the LQR with control weighting c R for each c of
     ``weights``: one ``lqr`` per c, then all spectra in one batched call, tracked into
-    continuous branches (:func:`smallpert.sweeps.batch_eigvals`)."""
+    continuous branches (:func:`smallpert.linear.sweeps.batch_eigvals`)."""
     A = np.asarray(A, float)
     B = np.asarray(B, float)
     stack = np.array([A - B @ lqr(A, B, Q, c * np.asarray(R, float))[0] for c in weights])

@@ -20,8 +20,8 @@ import re
 from pathlib import Path
 from typing import Iterable, Sequence
 
-from .errors import ModelError
-from .paths import book_dir
+from ..errors import ModelError
+from ..paths import book_dir
 
 __all__ = ["Chapter", "ERRATA_COLUMNS", "MODE_WORDS", "Table", "errata_files", "mode_words",
            "write_errata"]

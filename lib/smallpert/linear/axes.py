@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import ModelError
+from ..errors import ModelError
 
 __all__ = [
     "T_SB", "inertia_matrix_237", "inertia_to_stability", "inertia_to_body", "inertia_tensor",

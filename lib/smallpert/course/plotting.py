@@ -2,14 +2,14 @@
 
 Every function takes an optional ``ax`` and returns it, so chapters compose figures.
 The style itself lives in the committed ``matplotlibrc`` at the project root; :func:`style`
-applies it (every :class:`smallpert.book.Chapter` does so when it is created).
+applies it (every :class:`smallpert.course.book.Chapter` does so when it is created).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .paths import project_root
+from ..paths import project_root
 
 __all__ = ["style", "phasor_diagram", "root_locus", "time_history", "new_figure", "s_plane",
            "root_geometry", "root_path", "state_panels", "tracked_locus", "body_stability_axes",

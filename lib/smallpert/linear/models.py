@@ -11,9 +11,13 @@ import math
 
 import numpy as np
 
-from .derivatives import (LateralDerivatives, LongitudinalDerivatives, PrimedLateralDerivatives,
-                          primed_lateral_derivatives)
-from .validate import choice, instance
+from ..validate import choice, instance
+from .derivatives import (
+    LateralDerivatives,
+    LongitudinalDerivatives,
+    PrimedLateralDerivatives,
+    primed_lateral_derivatives,
+)
 
 __all__ = [
     "LON_STATES", "LON_STATES_6", "LON_INPUTS",
@@ -113,7 +117,7 @@ def longitudinal_system(d: LongitudinalDerivatives, form: str = "exact", name: s
     Parameters
     ----------
     d : LongitudinalDerivatives
-        From :func:`~smallpert.derivatives.longitudinal_derivatives`.
+        From :func:`~smallpert.linear.derivatives.longitudinal_derivatives`.
     form : {"exact", "simplified"}
         16.147b-c or 16.195.
     name : str
@@ -283,7 +287,7 @@ def lateral_system(d, order: str = "r,beta,p,phi", name: str = "lat"):
     Parameters
     ----------
     d : LateralDerivatives or PrimedLateralDerivatives
-        From :func:`~smallpert.derivatives.lateral_derivatives`.
+        From :func:`~smallpert.linear.derivatives.lateral_derivatives`.
     order : {"r,beta,p,phi", "v,p,r,phi", "6"}
         16.244b, 16.243 or 16.242.
     name : str

@@ -11,12 +11,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .data import FlightCondition
+from ..data import FlightCondition
+from ..errors import ModelError
+from ..validate import choice
 from .derivatives import LongitudinalDerivatives, primed_lateral_derivatives
-from .errors import ModelError
 from .lti import characteristic_polynomial
 from .modes import characteristics
-from .validate import choice
 
 __all__ = [
     "SecondOrder", "short_period", "short_period_coarse", "short_period_matrix",

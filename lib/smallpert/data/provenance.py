@@ -27,9 +27,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
 
+from ..errors import DataError
+from ..paths import data_dir
 from .datafiles import read_toml, record_listing
-from .errors import DataError
-from .paths import data_dir
 from .schema import Field, Where, read_table
 
 __all__ = ["CONFIDENCE", "METHODS", "Part", "Provenance", "data_files", "load_provenance",
@@ -116,7 +116,7 @@ def read_provenance(raw: Mapping, file: str | Path) -> Provenance | None:
     if "provenance" not in raw:
         if _in_data_dir(Path(file)):
             raise DataError("every file under data/ needs a [provenance] table "
-                            "(see smallpert.provenance)", file=str(file), field="provenance")
+                            "(see smallpert.data.provenance)", file=str(file), field="provenance")
         return None
     file = str(file)
     table = read_table(raw["provenance"], _SCHEMA, Where(file, path="provenance"))

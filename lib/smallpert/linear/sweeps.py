@@ -21,12 +21,12 @@ from typing import Callable
 
 import numpy as np
 
+from ..errors import ModelError
+from ..validate import choice
 from .derivatives import lateral_derivatives, longitudinal_derivatives
-from .errors import ModelError
 from .lti import characteristic_polynomial
 from .models import lateral_matrices, lateral_matrices_6, longitudinal_matrices
 from .modes import lateral_modes, mode_real_part
-from .validate import choice
 
 __all__ = [
     "coefficient_stack", "affine_stack", "batch_eigvals", "track", "sort_rows",
@@ -84,7 +84,7 @@ def coefficient_stack(fc, coefficient: str, values, axis: str = "lat", **kw) -> 
 
 def sort_rows(w: np.ndarray) -> np.ndarray:
     """Each row in a canonical order (imaginary part descending, then real part), as
-    :func:`smallpert.modes.eig_sorted` orders one spectrum."""
+    :func:`smallpert.linear.modes.eig_sorted` orders one spectrum."""
     w = np.asarray(w)
     key = np.lexsort((w.real, -np.round(w.imag, 12)), axis=-1)
     return np.take_along_axis(w, key, axis=-1)
@@ -159,7 +159,7 @@ def _fast_eigvals(stack: np.ndarray, step: int = 25) -> np.ndarray:
     ``numpy.linalg.eigvals`` costs a few microseconds per 4x4 matrix, nearly all of it
     per-call overhead; python-control adds its own. Here LAPACK runs on every ``step``-th
     matrix only; its tracked branches, linearly interpolated, seed an Aberth-Ehrlich
-    iteration on the characteristic polynomials (:func:`smallpert.lti.characteristic_polynomial`),
+    iteration on the characteristic polynomials (:func:`smallpert.linear.lti.characteristic_polynomial`),
     vectorised over the whole sweep (one or two iterations reach machine precision from
     such seeds); columns come out as continuous branches.
 
@@ -228,7 +228,7 @@ def _real_part(A_of, identify, mode):
 
 def find_threshold(A_of, mode: str, a: float, b: float, *, identify=None, xtol: float = 1e-10) -> Threshold:
     """The parameter in [a, b] where Re(lambda_mode) = 0, by ``scipy.optimize.brentq``;
-    ``identify`` maps A to named modes (default :func:`smallpert.modes.lateral_modes`)."""
+    ``identify`` maps A to named modes (default :func:`smallpert.linear.modes.lateral_modes`)."""
     from scipy.optimize import brentq  # ~0.5 s: only the callers pay
 
     f = _real_part(A_of, identify or lateral_modes, mode)

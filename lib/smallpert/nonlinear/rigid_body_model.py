@@ -35,7 +35,7 @@ Because alphadot contains Wdot, the equations are implicit,
 r(xdot, x, u) = M(x) xdot - f(x, u) = 0; the Jacobians follow from the implicit function
 theorem: F = -(dr/dxdot)^-1 dr/dx, G = -(dr/dxdot)^-1 dr/du at the trim.
 
-This is the package's one set of nonlinear equations of motion. :mod:`smallpert.nonlinear`
+This is the package's one set of nonlinear equations of motion. :mod:`smallpert.nonlinear.longitudinal`
 is a view of it, the symmetric motion in wind axes (Exercise 16.5), evaluated through
 :func:`symbolic_symmetric` (the same residual with the lateral states set to zero) for
 speed; it holds the central differences and the integrator both use.
@@ -50,15 +50,15 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from ..aircraft import THRUST_LAWS
 from ..atmosphere import G0, R_AIR, isa_layer
+from ..data.aircraft import THRUST_LAWS
 from ..errors import ModelError
-from ..numerics import central_differences, integrate
-from ..trim import Trim
+from ..symbolic import rigid_body as rb
+from ..symbolic.cache import cached
+from ..symbolic.mass_matrix import X_LD, X_LON
 from ..validate import choice
-from . import rigid_body as rb
-from .cache import cached
-from .mass_matrix import X_LD, X_LON
+from .numerics import central_differences, integrate
+from .trim import Trim
 
 __all__ = ["RIGID_BODY_STATES", "RATES", "RIGID_BODY_INPUTS", "RIGID_BODY_STATE_NAMES", "RIGID_BODY_INPUT_NAMES",
            "PARAMETERS", "COEFF_NAMES", "symbolic_residual",
@@ -241,7 +241,7 @@ class RigidBodyModel:
         Vdot = alphadot = Qdot = 0 with Q = 0 and Theta = gamma + alpha for the incidence
         alpha, the elevator delta_e and the throttle delta_T (``scipy.optimize.root``, started
         from alpha = delta_e = 0 and the throttle that balances the drag, which is the
-        solution when C_L0 balances the weight). Returns a :class:`~smallpert.trim.Trim`
+        solution when C_L0 balances the weight). Returns a :class:`~smallpert.nonlinear.trim.Trim`
         (unpacks as x, u, residual): the 12 states, the 4 inputs and max |Vdot/g, alphadot, Qdot|; raises :class:`ModelError` if it fails,
         needs |alpha| > 30 deg, or ``h`` lies outside :attr:`altitudes`."""
         from scipy.optimize import root  # ~0.5 s: only the callers pay
@@ -396,10 +396,10 @@ def _lambdified_symmetric(eta: int):
 
 def simulate(model: RigidBodyModel, t_eval, x0=None, u_fun=None, rtol: float = 1e-9,
              atol: float = 1e-9):
-    """Integrate the nonlinear model (:func:`smallpert.nonlinear.integrate`, RK45, steps of
+    """Integrate the nonlinear model (:func:`smallpert.nonlinear.longitudinal.integrate`, RK45, steps of
     at most 0.5 s) from ``x0`` (default the trim) with inputs ``u_fun(t)`` (default the trim
     settings); returns the states at ``t_eval`` as an array of shape (12, len(t_eval)): state
-    by time, as python-control and :meth:`smallpert.nonlinear.LongitudinalModel.simulate`."""
+    by time, as python-control and :meth:`smallpert.nonlinear.longitudinal.LongitudinalModel.simulate`."""
     x0 = model.x0 if x0 is None else np.asarray(x0, dtype=float)
     u_fun = u_fun or (lambda t: model.u0)
     x, _ = integrate(model.rates, t_eval, x0, u_fun, rtol=rtol, atol=atol, max_step=0.5)

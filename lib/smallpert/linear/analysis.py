@@ -2,7 +2,7 @@
 
 :func:`longitudinal_analysis` and :func:`lateral_analysis` return an :class:`Analysis`: the
 derivatives, the matrices ``A`` and ``B``, the python-control system and the identified
-modes as a :class:`~smallpert.modes.ModeSet` (``an.modes["short_period"]`` or
+modes as a :class:`~smallpert.linear.modes.ModeSet` (``an.modes["short_period"]`` or
 ``an.modes.short_period``).
 """
 
@@ -12,13 +12,25 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .aircraft import FlightCondition, condition_argument
-from .derivatives import lateral_derivatives, longitudinal_derivatives, primed_lateral_derivatives
-from .errors import ArgumentTypeError
-from .models import (LAT_INPUTS, LAT_ORDERS, LAT_STATES_6, LON_INPUTS, LON_STATES, lateral_matrices,
-                     lateral_matrices_6, longitudinal_matrices)
+from ..data.aircraft import FlightCondition, condition_argument
+from ..errors import ArgumentTypeError
+from ..validate import choice
+from .derivatives import (
+    lateral_derivatives,
+    longitudinal_derivatives,
+    primed_lateral_derivatives,
+)
+from .models import (
+    LAT_INPUTS,
+    LAT_ORDERS,
+    LAT_STATES_6,
+    LON_INPUTS,
+    LON_STATES,
+    lateral_matrices,
+    lateral_matrices_6,
+    longitudinal_matrices,
+)
 from .modes import ModeSet, lateral_modes, longitudinal_modes
-from .validate import choice
 
 __all__ = ["Analysis", "longitudinal_analysis", "lateral_analysis", "modes_of", "AXES"]
 
@@ -42,8 +54,8 @@ class Analysis:
     states, inputs : tuple of str
         The names of the rows of ``A`` and of the columns of ``B``.
     modes : ModeSet
-        The modes named by eigenvector structure (:func:`~smallpert.modes.longitudinal_modes`,
-        :func:`~smallpert.modes.lateral_modes`).
+        The modes named by eigenvector structure (:func:`~smallpert.linear.modes.longitudinal_modes`,
+        :func:`~smallpert.linear.modes.lateral_modes`).
 
     For the chapters written before the front door, an Analysis still unpacks as
     ``d, A, B, modes = longitudinal_analysis(fc)`` (``modes`` then a plain list); new code

@@ -1,8 +1,8 @@
 """The nonlinear longitudinal (3-DoF) view of the aircraft model: trim, Jacobian, time histories.
 
 The package has one set of nonlinear equations of motion and one trim: the 12-state rigid
-body of :mod:`smallpert.symbolic.jacobian` (:class:`~smallpert.symbolic.jacobian.RigidBodyModel`,
-:meth:`~smallpert.symbolic.jacobian.RigidBodyModel.trim`). :class:`LongitudinalModel` is a
+body of :mod:`smallpert.nonlinear.rigid_body_model` (:class:`~smallpert.nonlinear.rigid_body_model.RigidBodyModel`,
+:meth:`~smallpert.nonlinear.rigid_body_model.RigidBodyModel.trim`). :class:`LongitudinalModel` is a
 thin view of it restricted to the symmetric motion (no sideslip, roll or yaw: the lateral
 states zero, where they stay), written in wind axes, with the state
 
@@ -67,11 +67,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .aircraft import THRUST_LAWS, FlightCondition, condition_argument
+from ..data.aircraft import THRUST_LAWS, FlightCondition, condition_argument
+from ..validate import choice
 from .numerics import central_differences, integrate
-from .symbolic.jacobian import model_for
+from .rigid_body_model import model_for
 from .trim import WIND_INPUTS, WIND_STATES, Trim
-from .validate import choice
 
 __all__ = ["WIND_STATES", "WIND_INPUTS", "LongitudinalModel", "Trim", "Response", "perturbation_map",
            "to_linear_states", "from_linear_states"]
@@ -98,14 +98,14 @@ class Response:
 @dataclass(frozen=True)
 class LongitudinalModel:
     """The nonlinear longitudinal model of one flight condition: a view of the 12-state
-    rigid body :class:`smallpert.symbolic.jacobian.RigidBodyModel` in symmetric flight, in
+    rigid body :class:`smallpert.nonlinear.rigid_body_model.RigidBodyModel` in symmetric flight, in
     wind axes (see the module docstring).
 
     Its Jacobian at the trim agrees with the A_LON the source prints for the B747 in
     condition 2 (16.196; the first two rows here) within 2e-4:
 
     >>> import numpy as np
-    >>> from smallpert.aircraft import load_aircraft
+    >>> from smallpert.data.aircraft import load_aircraft
     >>> model = LongitudinalModel.from_condition(load_aircraft("b747").condition("2"))
     >>> trim = model.trim()
     >>> A, b = model.jacobian_lon(trim)

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from .errors import ModelError
+from ..errors import ModelError
 
 __all__ = [
     "expm_series", "series_remainder_bound", "expm_modal", "expm_real_block",

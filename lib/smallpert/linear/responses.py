@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .errors import ModelError
-from .validate import instance, real_array, real_number, square_matrix
+from ..errors import ModelError
+from ..validate import instance, real_array, real_number, square_matrix
 
 __all__ = ["free_system", "free_response", "forced_response", "piecewise_linear", "pulse", "step"]
 

@@ -22,9 +22,14 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .errors import ArgumentTypeError, ModeIdentificationError, ModelError, UnknownNameError
+from ..errors import (
+    ArgumentTypeError,
+    ModeIdentificationError,
+    ModelError,
+    UnknownNameError,
+)
+from ..validate import choice, square_matrix
 from .models import LAT_ORDERS, lateral_transform
-from .validate import choice, square_matrix
 
 __all__ = [
     "Mode", "ModeSet", "characteristics", "eig_sorted", "longitudinal_modes", "modes_by_name",
@@ -163,7 +168,7 @@ def characteristics(eigenvalues) -> dict:
       when l1 l2 > 0; t_1/2 or t_2x from the least stable root.
 
     The one place smallpert computes these: :class:`Mode` stores them,
-    :func:`smallpert.control_design.pair_damping` and the approximations call this.
+    :func:`smallpert.linear.control_design.pair_damping` and the approximations call this.
 
     Parameters
     ----------
@@ -446,7 +451,7 @@ def modes_by_name(modes) -> dict[str, Mode]:
 
 def normalized_eigenvector(vector, T=None, reference: int = -1) -> np.ndarray:
     """The eigenvector scaled as in 16.208-16.211: first transformed by ``T`` (e.g.
-    :func:`smallpert.models.scaling_matrix_lon`), then divided by its ``reference``
+    :func:`smallpert.linear.models.scaling_matrix_lon`), then divided by its ``reference``
     component (theta, the last one, by default) so that this phasor is 1 + 0j."""
     v = np.asarray(vector, dtype=complex)
     if T is not None:

@@ -1,8 +1,8 @@
 """One trim type: the steady straight flight a nonlinear model is linearized about.
 
 Both nonlinear models return a :class:`Trim`: the 12-state rigid body of
-:mod:`smallpert.symbolic.jacobian` (body axes, ``states`` = its 12 state names) and its
-longitudinal view :mod:`smallpert.nonlinear` (wind axes, :data:`WIND_STATES`).
+:mod:`smallpert.nonlinear.rigid_body_model` (body axes, ``states`` = its 12 state names) and its
+longitudinal view :mod:`smallpert.nonlinear.longitudinal` (wind axes, :data:`WIND_STATES`).
 """
 
 from __future__ import annotations
@@ -11,8 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-
-from .errors import ModelError
+from ..errors import ModelError
 
 __all__ = ["Trim", "WIND_STATES", "WIND_INPUTS"]
 

@@ -1,8 +1,8 @@
 """Numerical tools the nonlinear models share: central-difference Jacobians and the
 integrator (``scipy.integrate.solve_ivp`` restarted at the commands' break points).
 
-Its own module so that the 12-state rigid body (:mod:`smallpert.symbolic.jacobian`) and its
-longitudinal view (:mod:`smallpert.nonlinear`) both use them without importing each other.
+Its own module so that the 12-state rigid body (:mod:`smallpert.nonlinear.rigid_body_model`) and its
+longitudinal view (:mod:`smallpert.nonlinear.longitudinal`) both use them without importing each other.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from .errors import ModelError
+from ..errors import ModelError
 
 __all__ = ["central_differences", "integrate"]
 

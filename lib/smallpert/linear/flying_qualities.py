@@ -32,13 +32,13 @@ from typing import Mapping
 
 import numpy as np
 
-from .aircraft import AIRPLANE_CLASSES, FLIGHT_PHASES
-from .datafiles import read_toml, resolve
-from .errors import ArgumentTypeError, DataError, ModelError, UnknownNameError
-from .paths import data_dir
-from .provenance import read_provenance
-from .schema import Field, Where, read_table
-from .validate import instance
+from ..data.aircraft import AIRPLANE_CLASSES, FLIGHT_PHASES
+from ..data.datafiles import read_toml, resolve
+from ..data.provenance import read_provenance
+from ..data.schema import Field, Where, read_table
+from ..errors import ArgumentTypeError, DataError, ModelError, UnknownNameError
+from ..paths import data_dir
+from ..validate import instance
 
 __all__ = [
     "SpecError", "Limit", "Requirement", "Spec", "Assessment", "load_spec", "spec_dir",
@@ -88,7 +88,7 @@ _TOP = {
     **{name: Field("table") for name in REQUIREMENT_FIELDS},
 }
 
-# mode names of smallpert.modes -> requirement
+# mode names of smallpert.linear.modes -> requirement
 MODE_REQUIREMENT = MappingProxyType({
     "short_period": "short_period", "short_period_real": "short_period",
     "phugoid": "phugoid", "phugoid_real": "phugoid",
@@ -350,7 +350,7 @@ def evaluate(spec: Spec, requirement: str, measures: Mapping[str, float | None],
 
 
 def mode_measures(mode) -> dict:
-    """The measures a requirement reads from a :class:`smallpert.modes.Mode`: zeta, omega_n,
+    """The measures a requirement reads from a :class:`smallpert.linear.modes.Mode`: zeta, omega_n,
     tau (the time constant 1/|lambda| of a real mode), t_double and stability."""
     evs = [complex(e) for e in mode.eigenvalues]
     tau = None

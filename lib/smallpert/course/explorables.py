@@ -1,7 +1,7 @@
 """Explorables: the book's parameter studies as interactive figures (Bokeh, no server).
 
 A root-locus study is precomputed at build time on a grid of the parameter, with the
-fast batched eigenvalues of :mod:`smallpert.sweeps` (branches tracked along the sweep);
+fast batched eigenvalues of :mod:`smallpert.linear.sweeps` (branches tracked along the sweep);
 the page's JavaScript (a Bokeh ``CustomJS`` callback) interpolates the tracked branches
 linearly between grid points and prints the characteristics of each root (16.116-16.117,
 16.203-16.204: zeta = -sigma/|lambda|, omega_n = |lambda|, T = 2 pi/omega, t_1/2 or
@@ -25,15 +25,15 @@ byte-identical HTML.
 from __future__ import annotations
 
 import re
-from importlib import resources
 from dataclasses import dataclass
+from importlib import resources
 from typing import Callable
 
 import numpy as np
 
-from .datafiles import record_read
-from .errors import ModelError
-from .sweeps import batch_eigvals
+from ..data.datafiles import record_read
+from ..errors import ModelError
+from ..linear.sweeps import batch_eigvals
 
 __all__ = ["Explorable", "FreeResponse", "load", "root_locus", "matrix_2x2"]
 
@@ -83,7 +83,7 @@ class FreeResponse:
 def _free_responses(stack, r: FreeResponse) -> np.ndarray:
     """(K, n_out, len(t)) free responses, stepped exactly with Phi(dt) = e^{A dt} (16.105).
 
-    The free part of :func:`smallpert.lti.convolution_response` (without its stack of
+    The free part of :func:`smallpert.linear.lti.convolution_response` (without its stack of
     e^{A k dt} matrices and convolutions, which a free response does not need), written out
     here rather than calling python-control's ``initial_response`` once per grid matrix: an
     explorable precomputes hundreds of them, and one ``expm`` and a matrix-vector product
@@ -224,10 +224,10 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
 
     Left: the tracked branches (lines) and the current roots (dots); right: the real part
     of every root against p, the current p and the stability ``thresholds`` (a sequence of
-    (p, label), e.g. from :func:`smallpert.sweeps.find_thresholds`) marked. ``stack_of``
-    (values -> (N, n, n) stack, e.g. :func:`smallpert.sweeps.affine_stack`) replaces the
+    (p, label), e.g. from :func:`smallpert.linear.sweeps.find_thresholds`) marked. ``stack_of``
+    (values -> (N, n, n) stack, e.g. :func:`smallpert.linear.sweeps.affine_stack`) replaces the
     point-by-point build when the model allows it. ``level`` (A -> text, e.g. a
-    flying-quality level of :mod:`smallpert.flying_qualities`) is evaluated at every grid
+    flying-quality level of :mod:`smallpert.linear.flying_qualities`) is evaluated at every grid
     point and shown for the grid point nearest to the slider (a step, not interpolated);
     ``response`` adds the free response (:class:`FreeResponse`) below the root locus."""
     from bokeh.layouts import column, row

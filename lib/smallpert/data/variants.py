@@ -1,6 +1,6 @@
 """What-if variants of a flight condition: other coefficients, another CG, a bigger tail.
 
-:class:`Variants` is mixed into :class:`smallpert.aircraft.FlightCondition`, so a chapter
+:class:`Variants` is mixed into :class:`smallpert.data.aircraft.FlightCondition`, so a chapter
 writes ``fc.with_static_margin(0.10)`` or ``fc.with_tail_volume(1.3)``; every variant is a new
 frozen condition, the loaded one is never changed.
 """
@@ -11,8 +11,8 @@ import numbers
 from dataclasses import fields, replace
 from types import MappingProxyType
 
+from ..errors import DataError, ModelError, UnknownNameError
 from .coefficients import COEFFICIENTS
-from .errors import DataError, ModelError, UnknownNameError
 
 __all__ = ["Variants"]
 

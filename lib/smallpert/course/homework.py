@@ -80,21 +80,21 @@ def variant(exercise: str, student_id: str = "") -> dict:
 # --- references ---------------------------------------------------------------------------
 
 def _b747(cid):
-    from .data import load_aircraft
+    from ..data import load_aircraft
 
     return load_aircraft("b747").condition(cid)
 
 
 def _lon(fc):
-    from .analysis import longitudinal_analysis
-    from .modes import modes_by_name
+    from ..linear.analysis import longitudinal_analysis
+    from ..linear.modes import modes_by_name
 
     d, A, B, modes = longitudinal_analysis(fc)
     return d, A, B, modes_by_name(modes)
 
 
 def _char(lam):
-    from .modes import characteristics
+    from ..linear.modes import characteristics
 
     return characteristics((complex(lam), complex(lam).conjugate()))
 
@@ -109,8 +109,8 @@ def _left_chi(A, lam, T):
 
 
 def _ref_1(v):
-    from .models import scaling_matrix_lon
-    from .modes import normalized_eigenvector
+    from ..linear.models import scaling_matrix_lon
+    from ..linear.modes import normalized_eigenvector
 
     fc = _b747(v["condition"]).with_static_margin(v["static_margin"])
     d, A, B, mb = _lon(fc)
@@ -153,8 +153,8 @@ def _doublet(v):
 
 
 def _ref_3(v):
-    from . import responses
-    from .models import longitudinal_system
+    from ..linear import responses
+    from ..linear.models import longitudinal_system
 
     fc = _b747(v["condition"])
     d, A, B, mb = _lon(fc)
@@ -176,7 +176,7 @@ def _ref_3(v):
 
 
 def _ref_4(v):
-    from .data import load_aircraft
+    from ..data import load_aircraft
 
     fc0 = load_aircraft(v["aircraft"]).condition(v["condition"])
     fc = fc0.with_coefficients(CM_alpha=fc0.coefficient("CM_alpha") * v["cm_alpha_factor"])
@@ -193,8 +193,8 @@ def _ref_4(v):
 
 
 def _ref_5(v):
-    from . import responses
-    from .nonlinear import LongitudinalModel, to_linear_states
+    from ..linear import responses
+    from ..nonlinear.longitudinal import LongitudinalModel, to_linear_states
 
     fc = _b747(v["condition"])
     amp = math.radians(v["amplitude_deg"])
@@ -215,7 +215,7 @@ def _ref_5(v):
 
 
 def _ref_6(v):
-    from . import approximations as approx
+    from ..linear import approximations as approx
 
     fc = _b747(v["condition"])
     d, A, B, mb = _lon(fc)
@@ -229,7 +229,7 @@ def _ref_6(v):
 
 
 def _ref_7(v):
-    from . import approximations as approx
+    from ..linear import approximations as approx
 
     fc = _b747(v["condition"])
     d, A, B, mb = _lon(fc)
@@ -242,12 +242,12 @@ def _ref_7(v):
 
 
 def _ref_8(v):
-    from . import responses
-    from .analysis import lateral_analysis
-    from .models import lateral_system
-    from .modes import modes_by_name
-
     import control
+
+    from ..linear import responses
+    from ..linear.analysis import lateral_analysis
+    from ..linear.models import lateral_system
+    from ..linear.modes import modes_by_name
 
     fc = _b747(v["condition"])
     d, A, B, modes = lateral_analysis(fc)

@@ -10,9 +10,9 @@ from __future__ import annotations
 import math
 import re
 
+from ..errors import DataError
+from ..paths import data_dir
 from .datafiles import read_toml, resolve
-from .errors import DataError
-from .paths import data_dir
 from .provenance import read_provenance
 
 __all__ = ["load_printed", "printed_value", "printed_tolerance"]

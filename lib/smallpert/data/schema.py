@@ -19,8 +19,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Mapping
 
-from .errors import DataError, UnitParseError
-from .units import parse_quantity
+from ..errors import DataError, UnitParseError
+from ..units import parse_quantity
 
 __all__ = ["Field", "Where", "read_table"]
 

@@ -11,9 +11,9 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
-from .aircraft import THRUST_LAWS, FlightCondition, condition_argument
-from .errors import ModelError
-from .validate import instance
+from ..data.aircraft import THRUST_LAWS, FlightCondition, condition_argument
+from ..errors import ModelError
+from ..validate import instance
 
 __all__ = [
     "LongitudinalDerivatives",

@@ -16,7 +16,7 @@ import stat
 import tomllib
 from pathlib import Path
 
-from .errors import DataError
+from ..errors import DataError
 
 __all__ = ["read_toml", "resolve", "loaded_files", "record_listing", "record_read", "MAX_BYTES"]
 
