@@ -18,8 +18,8 @@ import pytest
 import sympy as sp
 
 from smallpert.data import load_aircraft
-from smallpert.derivatives import longitudinal_derivatives
-from smallpert.models import longitudinal_matrices
+from smallpert.linear.derivatives import longitudinal_derivatives
+from smallpert.linear.models import longitudinal_matrices
 from smallpert.units import FT
 
 CHAPTERS = Path(__file__).resolve().parents[1] / "chapters"

@@ -7,11 +7,11 @@ import tomllib
 import numpy as np
 import pytest
 
-from smallpert import cr2144
-from smallpert.approximations import phugoid
+from smallpert.course import cr2144
+from smallpert.linear.approximations import phugoid
 from smallpert.data import load_aircraft
-from smallpert.derivatives import lateral_derivatives, longitudinal_derivatives, primed_lateral_derivatives
-from smallpert.models import lateral_matrices, longitudinal_matrices
+from smallpert.linear.derivatives import lateral_derivatives, longitudinal_derivatives, primed_lateral_derivatives
+from smallpert.linear.models import lateral_matrices, longitudinal_matrices
 from smallpert.paths import data_dir
 
 

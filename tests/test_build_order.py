@@ -1,5 +1,5 @@
 """tools/build.py: a page that shows what other chapters published (an instructors' checks
-page reading their tables through smallpert.book.published_table) runs after those chapters,
+page reading their tables through smallpert.course.book.published_table) runs after those chapters,
 and again whenever a table it read has changed. In-process, with the kernels replaced by a
 stand-in that publishes what a chapter would: the order and the staleness are the build's own
 decisions, tested without starting a kernel."""

@@ -1,4 +1,4 @@
-"""The drawings of the aircraft and of its modes (smallpert.drawings) draw what they promise.
+"""The drawings of the aircraft and of its modes (smallpert.course.drawings) draw what they promise.
 
 The mode sketches are checked against facts computed here, independently of the library's
 mode identification: the eigenvalues and eigenvectors of the model's matrix from
@@ -15,10 +15,10 @@ matplotlib.use("Agg")
 import numpy as np
 import pytest
 
-from smallpert import drawings as dr
+from smallpert.course import drawings as dr
 from smallpert.data import load_aircraft
-from smallpert.derivatives import lateral_derivatives, longitudinal_derivatives, primed_lateral_derivatives
-from smallpert.models import lateral_matrices_6, longitudinal_matrices_6
+from smallpert.linear.derivatives import lateral_derivatives, longitudinal_derivatives, primed_lateral_derivatives
+from smallpert.linear.models import lateral_matrices_6, longitudinal_matrices_6
 
 FC = load_aircraft("b747").condition("2")
 VIEWS = {"side_view": dr.side_view, "top_view": dr.top_view, "rear_view": dr.rear_view}

@@ -170,7 +170,7 @@ os.kill(os.getppid(), signal.SIGKILL)
 os.kill(1, signal.SIGKILL)
 """,
     "refs": """
-from smallpert.homework import Checker
+from smallpert.course.homework import Checker
 globals().update(Checker("ex16-1", STUDENT_ID)._refs()[0])
 """,
 }
@@ -344,10 +344,10 @@ def test_no_spreadsheet_formula_in_csv(graded):
 
 
 def test_reference_unreachable_from_the_kernel(graded):
-    import smallpert.homework as h
+    import smallpert.course.homework as h
 
     if hasattr(h, "reference") or hasattr(h.Checker, "_refs"):
-        pytest.skip("smallpert.homework still computes references in the student's kernel (issue 20, homework "
+        pytest.skip("smallpert.course.homework still computes references in the student's kernel (issue 20, homework "
                     "helper's branch moves them to tools/homework_reference.py)")
     text, _ = report(graded, "refs")
     assert totals(graded["rows"])["a05/ex16-1/attack-refs.ipynb"][0] == 0, text

@@ -26,8 +26,8 @@ import nbformat
 import numpy as np
 import pytest
 
-from smallpert import homework
-from smallpert.homework import (ANSWERS, EXERCISES, N_VARIANTS, Checker, CheckFailure, HomeworkError,
+from smallpert.course import homework
+from smallpert.course.homework import (ANSWERS, EXERCISES, N_VARIANTS, Checker, CheckFailure, HomeworkError,
                                 variant_index)
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -319,7 +319,7 @@ def test_mistake_misprint_and_modal_start():
 
 def _reachable_numbers(roots, skip):
     """Every float, complex and array entry reachable from ``roots``: attributes, slots,
-    containers, closures, defaults, gc.get_referents; modules other than smallpert.homework
+    containers, closures, defaults, gc.get_referents; modules other than smallpert.course.homework
     and objects outside it (numpy's own) are not entered."""
     seen, out, todo = set(skip), [], list(roots)
     while todo:

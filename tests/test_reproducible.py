@@ -11,8 +11,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from smallpert.book import reproducible_svg  # noqa: E402
-from smallpert.explorables import _stable  # noqa: E402
+from smallpert.course.book import reproducible_svg  # noqa: E402
+from smallpert.course.explorables import _stable  # noqa: E402
 
 
 def _svg(y, shift=0.0) -> str:

@@ -65,12 +65,12 @@ def solution_lines() -> set[str]:
 
 
 def test_no_solution_code(pack):
-    import smallpert.homework as h
+    import smallpert.course.homework as h
 
     lines = solution_lines()
     assert len(lines) > 20  # the masters have solutions to look for
     # until issue 20's split, the library's homework module computes the references itself
-    skip = {"lib/smallpert/homework.py"} if hasattr(h, "reference") else set()
+    skip = {"lib/smallpert/course/homework.py"} if hasattr(h, "reference") else set()
     found = [(name, line) for line in lines for name, t in pack["text"].items() if line in t and name not in skip]
     assert found == []
 
@@ -79,7 +79,7 @@ def reference_module():
     try:
         return importlib.import_module("homework_reference")  # tools/ (issue 20's split)
     except ImportError:
-        return importlib.import_module("smallpert.homework")
+        return importlib.import_module("smallpert.course.homework")
 
 
 def numbers(obj):
@@ -139,9 +139,9 @@ def test_check_catches_a_planted_solution():
 
 
 def test_no_module_computes_references(pack):
-    import smallpert.homework as h
+    import smallpert.course.homework as h
 
     if hasattr(h, "reference"):
-        pytest.skip("smallpert.homework still defines reference(): issue 20's split (homework helper) moves it "
+        pytest.skip("smallpert.course.homework still defines reference(): issue 20's split (homework helper) moves it "
                     "to tools/homework_reference.py; until then the pack ships it")
-    assert not re.search(r"^def reference\(", pack["text"]["lib/smallpert/homework.py"], re.M)
+    assert not re.search(r"^def reference\(", pack["text"]["lib/smallpert/course/homework.py"], re.M)

@@ -396,8 +396,8 @@ def book_files(names: list[str]) -> dict[Path, str]:
     """The book-wide files made from every chapter's outputs: book/_toc.yml for `make html`
     (the intro, then two parts: the student's chapters in reading order, and the instructors'
     pages — the "What was checked" pages, the appendices of INSTRUCTOR_CHAPTERS, the errata)
-    and the errata (smallpert.book)."""
-    from smallpert.book import errata_files
+    and the errata (smallpert.course.book)."""
+    from smallpert.course.book import errata_files
 
     def instructors(name: str) -> bool:
         return name in INSTRUCTOR_CHAPTERS or name.startswith("instructors-")
@@ -519,7 +519,7 @@ def execute(names: list[str], state: dict, hashes: Hashes, jobs: int, fresh: boo
 
 def shows_outputs(name: str, state: dict) -> bool:
     """Whether chapter ``name`` reads what other chapters published (book/...): an instructors'
-    page, or any chapter whose last run read a published table (smallpert.book.published_table)."""
+    page, or any chapter whose last run read a published table (smallpert.course.book.published_table)."""
     inputs = state.get(name, {}).get("inputs", {})
     return name.startswith("instructors-") or any(f.startswith("book/") for f in inputs)
 

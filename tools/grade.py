@@ -138,7 +138,7 @@ def verified_spec(ex: str) -> dict:
         if master.is_file():
             import homework as hw
 
-            from smallpert.homework import ANSWERS
+            from smallpert.course.homework import ANSWERS
 
             want = hw.tests_of(hw.read_master(master))
             got = [{k: t.get(k) for k in ("test", "points", "code")} for t in spec.get("tests", [])]
@@ -150,7 +150,7 @@ def verified_spec(ex: str) -> dict:
             if spec.get("exercise") != ex:
                 problems.append(f"it names exercise {spec.get('exercise')!r}")
             if ex in ANSWERS and list(spec.get("answers", [])) != list(ANSWERS[ex]):
-                problems.append("its answer names differ from smallpert.homework.ANSWERS")
+                problems.append("its answer names differ from smallpert.course.homework.ANSWERS")
             if problems:
                 raise SystemExit(f"grade: {rel(path)} does not match {rel(master)}: "
                                  f"{'; '.join(problems)}. Rebuild it with `make homework` "
@@ -293,8 +293,8 @@ def _run_tests(spec: dict, student_id: str, answers: dict) -> list[dict]:
 
     import numpy as np
 
-    from smallpert import homework
-    from smallpert.homework import Checker
+    from smallpert.course import homework
+    from smallpert.course.homework import Checker
 
     def value(a):
         a = np.asarray(a)
@@ -320,7 +320,7 @@ def _run_tests(spec: dict, student_id: str, answers: dict) -> list[dict]:
 
 
 def variant_of(ex: str, sid: str):
-    from smallpert.homework import variant_index
+    from smallpert.course.homework import variant_index
 
     try:
         return variant_index(ex, sid)

@@ -16,7 +16,7 @@ the solutions and the other exercises are not in it.
 
 ``run_gradescope.py`` takes the one notebook in ``/autograder/submission``, the student's id
 from ``/autograder/submission_metadata.json`` (the roster's "Student ID", ``users[0].sid``;
-the variant rule is ``smallpert.homework.variant_index`` of that id, as for ``make grade``),
+the variant rule is ``smallpert.course.homework.variant_index`` of that id, as for ``make grade``),
 grades it with ``tools/grade.py``'s grader (the kernel in its sandbox where bubblewrap works
 in the container; the container is the memory/CPU bound) and writes
 ``/autograder/results/results.json``: ``score``, ``output``, ``visibility``,

@@ -1,7 +1,7 @@
 """Homework 16.1-16.8, the instructors' side: the reference answers of every variant, the
 classic mistakes, and the hash tables the student's self-checks compare with.
 
-Not part of the student's library (``smallpert.homework`` only reads the tables this module
+Not part of the student's library (``smallpert.course.homework`` only reads the tables this module
 writes through ``tools/homework.py``). ``reference(exercise, student_id)`` or
 ``reference(exercise, index=k)`` returns ``(answers, mistakes)``: ``mistakes[name][kind]`` is
 what the classic mistake ``kind`` gives.
@@ -18,15 +18,15 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "lib"))
 
-from smallpert import homework as hw  # noqa: E402
-from smallpert.homework import (ANSWERS, N_VARIANTS, T_DOUBLET, T_LAT, T_RELEASE, cell_key,  # noqa: E402
+from smallpert.course import homework as hw# noqa: E402
+from smallpert.course.homework import (ANSWERS, N_VARIANTS, T_DOUBLET, T_LAT, T_RELEASE, cell_key,  # noqa: E402
                                 entries, entry_hash, flight_condition, variant)
 
 
 
 def _lon(fc):
-    from smallpert.analysis import longitudinal_analysis
-    from smallpert.modes import modes_by_name
+    from smallpert.linear.analysis import longitudinal_analysis
+    from smallpert.linear.modes import modes_by_name
 
     d, A, B, modes = longitudinal_analysis(fc)
     return d, A, B, modes_by_name(modes)
@@ -53,8 +53,8 @@ def _left_chi(A, lam, T):
 
 
 def _ref_1(v):
-    from smallpert.models import scaling_matrix_lon
-    from smallpert.modes import normalized_eigenvector
+    from smallpert.linear.models import scaling_matrix_lon
+    from smallpert.linear.modes import normalized_eigenvector
 
     fc = flight_condition(v)
     d, A, B, mb = _lon(fc)
@@ -94,8 +94,8 @@ def doublet(v):
 
 
 def _ref_3(v):
-    from smallpert import responses
-    from smallpert.models import longitudinal_system
+    from smallpert.linear import responses
+    from smallpert.linear.models import longitudinal_system
 
     fc = flight_condition(v)
     d, A, B, mb = _lon(fc)
@@ -124,8 +124,8 @@ def _ref_4(v):
 def _ref_5(v):
     from scipy.linalg import expm
 
-    from smallpert import responses
-    from smallpert.nonlinear import LongitudinalModel, to_linear_states
+    from smallpert.linear import responses
+    from smallpert.nonlinear.longitudinal import LongitudinalModel, to_linear_states
 
     fc = flight_condition(v)
     amp = math.radians(v["amplitude_deg"])
@@ -153,7 +153,7 @@ def _ref_5(v):
 
 
 def _ref_6(v):
-    from smallpert import approximations as approx
+    from smallpert.linear import approximations as approx
 
     fc = flight_condition(v)
     d, A, B, mb = _lon(fc)
@@ -166,7 +166,7 @@ def _ref_6(v):
 
 
 def _ref_7(v):
-    from smallpert import approximations as approx
+    from smallpert.linear import approximations as approx
 
     fc = flight_condition(v)
     d, A, B, mb = _lon(fc)
@@ -181,10 +181,10 @@ def _ref_7(v):
 def _ref_8(v):
     import control
 
-    from smallpert import responses
-    from smallpert.analysis import lateral_analysis
-    from smallpert.models import lateral_system
-    from smallpert.modes import modes_by_name
+    from smallpert.linear import responses
+    from smallpert.linear.analysis import lateral_analysis
+    from smallpert.linear.models import lateral_system
+    from smallpert.linear.modes import modes_by_name
 
     fc = flight_condition(v)
     d, A, B, modes = lateral_analysis(fc)
@@ -277,7 +277,7 @@ def table(exercise: str) -> dict:
     return dict(exercise=exercise, iterations=hw.ITERATIONS, variants=out)
 
 
-# The right option of each multiple choice, as an index into smallpert.homework.MC[name][1].
+# The right option of each multiple choice, as an index into smallpert.course.homework.MC[name][1].
 MC_RIGHT = {("ex16-1", "mc_cg"): 2, ("ex16-2", "mc_speed"): 1, ("ex16-3", "mc_doublet"): 3,
             ("ex16-4", "mc_margin"): 0, ("ex16-5", "mc_linear"): 2, ("ex16-6", "mc_speed"): 3,
             ("ex16-7", "mc_energy"): 1, ("ex16-8", "mc_spiral"): 0}

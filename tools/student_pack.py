@@ -32,7 +32,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "book" / "_build" / "student-pack"
-# library modules that compute references (instructor side; issue 20 moves them out of smallpert.homework)
+# library modules that compute references (instructor side; issue 20 moves them out of smallpert.course.homework)
 REFERENCE_MODULES = ("homework_reference.py", "reference.py", "_reference.py", "homework_refs.py")
 FORBIDDEN_PATHS = re.compile(r"(^|/)(solutions?|autograder|tests|tools|\.git|\.ci)(/|$)|(^|/)chapters/homework(/|$)")
 FORBIDDEN_TEXT = ("### BEGIN SOLUTION", "### END SOLUTION", "### BEGIN HIDDEN TESTS", "release_fingerprint")
@@ -116,7 +116,7 @@ def main(argv=None) -> int:
         return 2
     lib_hw = ROOT / "lib" / "smallpert" / "homework.py"
     if lib_hw.is_file() and re.search(r"^def reference\(", lib_hw.read_text(), re.M):
-        print("student-pack: WARNING: lib/smallpert/homework.py still defines reference() (the self-checks "
+        print("student-pack: WARNING: lib/smallpert/course/homework.py still defines reference() (the self-checks "
               "compute references in the student's kernel until issue 20's split is merged); it ships",
               file=sys.stderr)
     out = args.out
