@@ -24,6 +24,8 @@ sphinx:
     mathjax_local: _ext
     math_tags: _ext
     book_style: _ext
+    book_index: _ext
+    notation_page: _ext
   config:
     # Jupyter Book's default extensions without sphinx_thebe (it loads thebe from a CDN
     # and emitted its script twice).
@@ -39,6 +41,8 @@ sphinx:
       - mathjax_local
       - math_tags
       - book_style
+      - book_index
+      - notation_page
     # Figures carry the source's numbers in their captions ("Figure 16.7. ..."): no
     # "Fig. N" prefix of Sphinx's own.
     numfig: false

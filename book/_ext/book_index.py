@@ -1,0 +1,103 @@
+"""The book's index (Sphinx's general index, fed by ``{index}`` entries and the glossary), in
+the HTML book and in the PDF.
+
+The HTML build lists it in the table of contents through ``book/genindex.md`` (a page titled
+"Index" that Sphinx's own ``genindex.html`` replaces). The single-page build that `make pdf`
+prints has no index page (Sphinx's ``singlehtml`` builder writes none), so this extension
+renders the index itself, from the same entries (Sphinx's ``IndexEntries``), into the
+"Index" section of that page, each page reference a link to its place in the book.
+
+Two things make that possible:
+
+* every index target gets an id unique in the whole book (``index-<document>-<n>`` instead of
+  Sphinx's per-document ``index-<n>``, which repeats from page to page and would collide once
+  all pages are one);
+* in the single page an entry's link is ``#document-<doc>#<id>``; the target is ``#<id>``.
+"""
+
+from __future__ import annotations
+
+import html
+import re
+
+from docutils import nodes
+from sphinx import addnodes
+from sphinx.environment.adapters.indexentries import IndexEntries
+from sphinx.transforms import SphinxTransform
+
+_SERIAL = re.compile(r"index-\d+")
+
+
+class UniqueIndexIds(SphinxTransform):
+    """Rename ``index-<n>`` targets (and the entries pointing at them) to
+    ``index-<document>-<n>``; runs before the index domain collects the entries (850)."""
+
+    default_priority = 840
+
+    def apply(self, **kwargs) -> None:
+        slug = re.sub(r"[^a-z0-9]+", "-", self.env.docname.lower()).strip("-")
+        renamed = {}
+        def new_id(old: str) -> str:
+            return renamed.setdefault(old, f"index-{slug}-{old[len('index-'):]}")
+
+        # docutils has moved each target's id to the element after it (a refid is left)
+        for node in self.document.findall(nodes.Element):
+            for i, old in enumerate(node["ids"]):
+                if _SERIAL.fullmatch(old):
+                    node["ids"][i] = new_id(old)
+                    self.document.ids[node["ids"][i]] = node
+            if _SERIAL.fullmatch(node.get("refid") or ""):
+                node["refid"] = new_id(node["refid"])
+        for node in self.document.findall(addnodes.index):
+            node["entries"] = [(kind, value, renamed.get(tid, tid), main, key)
+                               for kind, value, tid, main, key in node["entries"]]
+
+
+def _anchor(uri: str) -> str:
+    return "#" + uri.rsplit("#", 1)[-1]
+
+
+def _links(targets) -> str:
+    out = []
+    for n, (main, uri) in enumerate(targets, 1):
+        text = f"<strong>[{n}]</strong>" if main else f"[{n}]"
+        out.append(f'<a href="{html.escape(_anchor(uri))}">{text}</a>')
+    return ", ".join(out)
+
+
+def render_index(entries) -> str:
+    """Sphinx's grouped index (``IndexEntries.create_index``) as HTML for one page: a letter
+    heading per group, each entry with numbered links to its places."""
+    parts = ['<div class="book-index">']
+    for letter, group in entries:
+        parts.append(f'<h2 class="book-index-letter">{html.escape(letter)}</h2><ul class="book-index-entries">')
+        for name, (targets, subitems, _key) in group:
+            item = f"<li>{html.escape(name)}"
+            if targets:
+                item += " " + _links(targets)
+            if subitems:
+                item += "<ul>" + "".join(f"<li>{html.escape(sub)} {_links(t)}</li>" for sub, t in subitems) + "</ul>"
+            parts.append(item + "</li>")
+        parts.append("</ul>")
+    parts.append("</div>")
+    return "".join(parts)
+
+
+_INDEX_SECTION = re.compile(r'(<span id="document-genindex"></span>\s*<section[^>]*>.*?</h1>)', re.S)
+
+
+def _single_page_index(app, pagename, templatename, context, doctree) -> None:
+    if app.builder.name != "singlehtml" or pagename != app.config.root_doc or "body" not in context:
+        return
+    index = render_index(IndexEntries(app.env).create_index(app.builder))
+    body, n = _INDEX_SECTION.subn(lambda m: m.group(1) + index, context["body"], count=1)
+    if n == 0:  # no genindex page in the table of contents: the index goes at the end
+        body += ('<span id="document-genindex"></span><section id="index"><h1>Index</h1>'
+                 + index + "</section>")
+    context["body"] = body
+
+
+def setup(app):
+    app.add_transform(UniqueIndexIds)
+    app.connect("html-page-context", _single_page_index)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
