@@ -27,6 +27,8 @@ sphinx:
     book_index: _ext
     notation_page: _ext
   config:
+    # book/_templates: small overrides of the theme's components (accessibility)
+    templates_path: ["_templates"]
     # Jupyter Book's default extensions without sphinx_thebe (it loads thebe from a CDN
     # and emitted its script twice).
     extensions:

@@ -249,3 +249,51 @@ def test_page_weight(stem):
     assert all(i.is_file() for i in images)
     weight = page.stat().st_size + sum(i.stat().st_size for i in images)
     assert weight < 5_000_000, f"{stem}: {weight / 1e6:.2f} MB"
+
+
+# The accessible name each explorable's slider must start with, and the unit its value text
+# must carry (smallpert.explorables.spoken; "" where the parameter is a pure number).
+SPOKEN = {"static-margin": ("static margin", ""), "tail-volume": ("tail volume", ""),
+          "altitude": ("altitude", "m"), "mass": ("mass", "kg"),
+          "Cl_beta": ("C_l_β", "per radian"), "Cn_beta": ("C_n_β", "per radian"),
+          "k_theta": ("k_θ", "elevator per θ"), "k_u": ("k_u", "elevator per u"),
+          "k_r-washout": ("k_r", "s"), "lqr-c": ("log10 c", ""), "matrix-2x2": ("matrix entry a11", "per second")}
+
+
+@pytest.mark.parametrize("stem", PAGES)
+def test_sliders_named_keyboard_operable_and_announced(pages, stem):
+    """Every slider handle has an accessible name (not a program identifier) and a value text
+    with its unit; an arrow key on the focused handle moves it by one step, updates the value
+    text and puts the new roots into the explorable's polite live region (WCAG 2.1.1, 4.1.2,
+    4.1.3)."""
+    page, log = pages(stem)
+    for name in PAGES[stem]:
+        wait_readout(page, name)
+        box = f".smallpert-explorable[data-name='{name}']"
+        handles = page.locator(f"{box} [role=slider]")  # Playwright's CSS pierces Bokeh's shadow roots
+        assert handles.count() == (4 if name == "matrix-2x2" else 1)
+        label, unit = SPOKEN[name]
+        for i in range(handles.count()):
+            aria = handles.nth(i).get_attribute("aria-label") or ""
+            assert aria and not re.search(r"\b[A-Za-z]+_[a-z]{2,}\b", aria), (name, aria)
+        handle = handles.first
+        assert (handle.get_attribute("aria-label") or "").startswith(label), name
+        live = page.locator(f"{box} > .sp-live")
+        assert live.get_attribute("role") == "status" and live.get_attribute("aria-live") == "polite"
+        model = f"{name}-a11" if name == "matrix-2x2" else f"{name}-slider"
+        s = page.evaluate(SLIDER, model)
+        before = live.text_content()
+        handle.focus()
+        up = s["value"] + s["step"] <= s["end"]
+        page.keyboard.press("ArrowRight" if up else "ArrowLeft")
+        moved = page.evaluate(GET, model)
+        assert moved == pytest.approx(s["value"] + (s["step"] if up else -s["step"])), name
+        text = handle.get_attribute("aria-valuetext") or ""
+        assert text.split()[0] and float(text.split()[0]) == pytest.approx(moved, rel=1e-3, abs=1e-9), (name, text)
+        assert text.endswith(unit), (name, text)
+        page.wait_for_function("([sel, old]) => document.querySelector(sel).textContent !== old",
+                               arg=[f"{box} > .sp-live", before])
+        said = live.text_content()
+        assert ("eigenvalues" if name == "matrix-2x2" else "roots") in said and "per second" in said, said
+        page.evaluate(SET, [model, s["value"]])  # back where it was, for the other tests
+    assert log["errors"] == [] and log["outside"] == []

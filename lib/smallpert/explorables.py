@@ -33,7 +33,7 @@ import numpy as np
 from .errors import ModelError
 from .sweeps import batch_eigvals
 
-__all__ = ["Explorable", "Response", "load", "root_locus", "matrix_2x2"]
+__all__ = ["Explorable", "Response", "load", "root_locus", "matrix_2x2", "spoken"]
 
 _ID = re.compile(r"\b(?:p\d{4,}|[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12})\b")
 
@@ -146,7 +146,59 @@ function table(re, im) {
 }
 """
 
-_LOCUS_JS = _TABLE_JS + """
+# Accessibility (WCAG 2.1: 4.1.2 name, role, value; 4.1.3 status messages): each slider
+# handle (noUiSlider's role="slider" element, inside the Bokeh view's shadow root) gets an
+# accessible name and a value text with the unit; a polite live region after the figure
+# announces the new roots after every move. noUiSlider itself moves the handle by one step
+# per arrow key.
+_A11Y_JS = """
+function roots_text(re, im) {
+  const order = [...re.keys()].filter(j => im[j] >= -1e-12).sort((a, b) => re[a] - re[b]);
+  return order.map(j => fmt(re[j]) + (Math.abs(im[j]) > 0 ? " plus or minus " + fmt(Math.abs(im[j])) + " j" : ""))
+              .join("; ") + " per second";
+}
+function a11y(sliders, host_name, names, units, message) {
+  const host = document.querySelector(`.smallpert-explorable[data-name="${host_name}"]`);
+  if (!host) return;
+  let live = host.querySelector(":scope > .sp-live");
+  if (!live) {
+    live = document.createElement("div");
+    live.className = "sp-live";
+    live.setAttribute("role", "status");
+    live.setAttribute("aria-live", "polite");
+    host.appendChild(live);
+  }
+  sliders.forEach((s, i) => {
+    const view = Bokeh.index.find_one(s);
+    const handle = view && view.shadow_el ? view.shadow_el.querySelector('[role="slider"]') : null;
+    if (!handle) return;
+    handle.setAttribute("aria-label", names[i]);
+    handle.setAttribute("aria-valuetext", `${+s.value.toPrecision(4)}${units[i] ? " " + units[i] : ""}`);
+  });
+  live.textContent = message;
+}
+"""
+
+# the lateral coefficients' sliders: the chapters pass the library's field names
+_SPOKEN = {"Cl_beta": ("C_l_β, dihedral effect", "per radian"), "Cn_beta": ("C_n_β, weathercock stability", "per radian")}
+_GREEK = {"beta": "β", "theta": "θ", "tau": "τ", "alpha": "α", "phi": "φ"}
+
+
+def spoken(parameter: str, unit: str | None = None) -> tuple[str, str]:
+    """The accessible name and unit of a slider labelled ``parameter``: the label up to its
+    first parenthesis or comma ("altitude h (m)" -> "altitude h", unit "m"), Greek names
+    spelt as letters (k_theta -> k_θ); ``unit`` overrides the unit found in the label."""
+    if parameter in _SPOKEN:
+        name, found = _SPOKEN[parameter]
+    else:
+        m = re.match(r"\s*([^(,]*?)\s*(?:\(([^)]*)\))?\s*(?:,.*)?$", parameter)
+        name, found = (m.group(1), m.group(2) or "") if m and m.group(1) else (parameter, "")
+        name = re.sub(r"(?<=_)(" + "|".join(_GREEK) + r")\b", lambda g: _GREEK[g.group(1)], name)
+        found = re.sub(r"\b(" + "|".join(_GREEK) + r")\b", lambda g: _GREEK[g.group(1)], found)
+    return name, found if unit is None else unit
+
+
+_LOCUS_JS = _TABLE_JS + _A11Y_JS + """
 const v = slider.value, x = grid.data.x, n = nroots, N = x.length;
 let k = 0;
 while (k < N - 2 && x[k + 1] <= v) k++;
@@ -162,6 +214,8 @@ const kk = t < 0.5 ? k : k + 1;
 const lev = levels.length ? `<p class='sp-level'>at the nearest grid point, ${label} = ${x[kk].toPrecision(4)}: ${levels[kk]}</p>` : "";
 div.text = `<b>${label} = ${v.toPrecision(4)}</b> (roots interpolated on the grid, error &le; ${err})`
          + table(re, im) + lev + note;
+a11y([slider], host_name, spoken, units, `${spoken[0]} ${+v.toPrecision(4)}${units[0] ? " " + units[0] : ""}: roots `
+     + roots_text(re, im) + (levels.length ? `; ${levels[kk]}` : ""));
 """
 
 
@@ -180,7 +234,8 @@ title.text = `free response at the nearest precomputed grid point, ${label} = ${
 def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *, parameter: str,
                value: float | None = None, thresholds=(), note: str = "",
                xlim=None, ylim=None, stack_of: Callable | None = None,
-               level: Callable[[np.ndarray], str] | None = None, response: Response | None = None) -> Explorable:
+               level: Callable[[np.ndarray], str] | None = None, response: Response | None = None,
+               unit: str | None = None) -> Explorable:
     """The root locus of A(p) over the grid ``values`` with a slider for p.
 
     Left: the tracked branches (lines) and the current roots (dots); right: the real part
@@ -190,7 +245,9 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
     point-by-point build when the model allows it. ``level`` (A -> text, e.g. a
     flying-quality level of :mod:`smallpert.flying_qualities`) is evaluated at every grid
     point and shown for the grid point nearest to the slider (a step, not interpolated);
-    ``response`` adds the free response (:class:`Response`) below the root locus."""
+    ``response`` adds the free response (:class:`Response`) below the root locus. The
+    slider's accessible name and unit come from ``parameter`` (:func:`spoken`; ``unit``
+    overrides the unit)."""
     from bokeh.layouts import column, row
     from bokeh.models import ColumnDataSource, CustomJS, Div, Label, Slider, Span
     from bokeh.plotting import figure
@@ -230,7 +287,7 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
         loc.y_range.start, loc.y_range.end = ylim
     loc.add_layout(Span(location=0, dimension="height", line_color="black", line_dash="dotted"))
     for j in range(n):
-        loc.line(f"re{j}", f"im{j}", source=grid, line_color="lightgray", line_width=2)
+        loc.line(f"re{j}", f"im{j}", source=grid, line_color="gray", line_width=2)
     loc.scatter("re", "im", source=now, size=10, color="crimson")
     sig = figure(title="real parts against the parameter", x_axis_label=parameter,
                  y_axis_label="Re (1/s)", **kw)
@@ -238,9 +295,9 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
     for j in range(n):
         sig.line("x", f"re{j}", source=grid, line_color="steelblue", line_width=2)
     for p, text in thresholds:
-        sig.add_layout(Span(location=float(p), dimension="height", line_color="darkorange", line_dash="dashed"))
+        sig.add_layout(Span(location=float(p), dimension="height", line_color="#b35806", line_dash="dashed"))
         sig.add_layout(Label(x=float(p), y=5, y_units="screen", text=f" {text}", text_font_size="9pt",
-                             text_color="darkorange"))
+                             text_color="#b35806"))
     cursor = Span(location=v0, dimension="height", line_color="crimson")
     sig.add_layout(cursor)
     step = float(np.min(np.diff(x))) / 4
@@ -248,7 +305,9 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
                     width=860, format="0[.]0000", name=f"{name}-slider")
     div = Div(text="", width=860, name=f"{name}-readout")
     cb = CustomJS(args=dict(slider=slider, grid=grid, now=now, cursor=cursor, div=div, nroots=n,
-                            label=parameter, err=err, levels=levels, note=f"<p>{note}</p>" if note else ""), code=_LOCUS_JS)
+                            label=parameter, err=err, levels=levels, note=f"<p>{note}</p>" if note else "",
+                            host_name=name, spoken=[spoken(parameter, unit)[0]], units=[spoken(parameter, unit)[1]]),
+                  code=_LOCUS_JS)
     slider.js_on_change("value", cb)
     layout = column(slider, row(loc, sig), div)
     if response is not None:
@@ -269,7 +328,7 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
     return Explorable(name, _embed(name, layout, cb), error, x, roots)
 
 
-_MATRIX_JS = _TABLE_JS + """
+_MATRIX_JS = _TABLE_JS + _A11Y_JS + """
 const [a, b, c, d] = sliders.map(s => s.value);
 const tr = a + d, det = a * d - b * c, s = tr / 2, q2 = s * s - det;
 const q = Math.sqrt(Math.abs(q2));
@@ -307,6 +366,8 @@ const kind = q2 < 0 ? (s < 0 ? "stable focus" : s > 0 ? "unstable focus" : "cent
            : det < 0 ? "saddle (unstable)" : (s < 0 ? "stable node" : "unstable node");
 div.text = `<b>tr A = ${fmt(tr)}, det A = ${fmt(det)}: ${kind}</b>` + table(re, im)
          + "<table class='sp-vectors'><tr><th>real eigenvalue</th><th>unit eigenvector</th></tr>" + vecs + "</table>";
+a11y(sliders, host_name, sliders.map(s => "matrix entry " + s.title), sliders.map(() => "per second"),
+     `trace ${fmt(tr)}, determinant ${fmt(det)}: ${kind}; eigenvalues ` + roots_text(re, im));
 """
 
 
@@ -331,14 +392,14 @@ def matrix_2x2(name: str, A0, *, x0=(1.0, 0.0), t_max: float = 10.0, span: float
     pl.add_layout(Span(location=0, dimension="height", line_color="black", line_dash="dotted"))
     pl.scatter("re", "im", source=now, size=10, color="crimson")
     ph = figure(title="phase plane", x_axis_label="x1", y_axis_label="x2", x_range=(-2, 2), y_range=(-2, 2), **kw)
-    ph.multi_line("xs", "ys", source=eig, line_color="darkorange", line_dash="dashed")
+    ph.multi_line("xs", "ys", source=eig, line_color="#b35806", line_dash="dashed")
     ph.line("x1", "x2", source=resp, line_color="steelblue", line_width=2)
     tr = figure(title="free response", x_axis_label="t", y_range=(-2, 2), **kw)
     tr.line("t", "x1", source=resp, legend_label="x1", line_color="steelblue", line_width=2)
     tr.line("t", "x2", source=resp, legend_label="x2", line_color="seagreen", line_width=2)
     div = Div(text="", width=870, name=f"{name}-readout")
     cb = CustomJS(args=dict(sliders=sliders, now=now, resp=resp, eig=eig, div=div, x0=list(map(float, x0)),
-                            tmax=float(t_max)), code=_MATRIX_JS)
+                            tmax=float(t_max), host_name=name), code=_MATRIX_JS)
     for s in sliders:
         s.js_on_change("value", cb)
     layout = column(row(*sliders), row(pl, ph, tr), div)

@@ -141,7 +141,7 @@ def root_path(ax, roots, title: str = ""):
     """Roots of a design sequence (Figures 16.22-16.23): points coloured in order, joined by
     a grey line, an arrow on the last step, on the s-plane axes."""
     z = np.asarray(roots, dtype=complex)
-    ax.plot(z.real, z.imag, "-", color="0.6", lw=0.8)
+    ax.plot(z.real, z.imag, "-", color="0.45", lw=0.8)
     ax.scatter(z.real, z.imag, c=np.arange(len(z)), cmap="viridis", zorder=3)
     ax.annotate("", xy=(z[-1].real, z[-1].imag), xytext=(z[-2].real, z[-2].imag),
                 arrowprops=dict(arrowstyle="->", color="C3"))
@@ -171,7 +171,7 @@ def tracked_locus(ax, branches, parameter, marks, *, label: str = ""):
     coloured on top (:func:`root_locus`) and a square at the first value (Figures 16.38-16.39)."""
     br = np.asarray(branches)
     for j in range(br.shape[1]):
-        ax.plot(br[:, j].real, br[:, j].imag, color="0.6", lw=0.8)
+        ax.plot(br[:, j].real, br[:, j].imag, color="0.45", lw=0.8)
     root_locus(parameter, marks, ax=ax, label=label)
     ax.plot(br[0].real, br[0].imag, "s", mfc="none", color="k", ms=6)
     return ax
