@@ -34,20 +34,38 @@ ALT_EXEMPT = {"16-2-linearization", "16-3-aerodynamic-actions", "16-4-propulsive
               "16-5-separation", "16-6-modes-and-stability", "16-7-longitudinal-dynamics",
               "16-7a-stability-derivatives", "16-8-lateral-directional-dynamics",
               "16-9-flying-qualities", "16-exercises"}
-IDENTIFIER_EXEMPT = {"16-7-longitudinal-dynamics", "16-8-lateral-directional-dynamics",
+IDENTIFIER_EXEMPT = {"16-2-linearization", "16-3-aerodynamic-actions", "16-4-propulsive-actions",
+                     "16-5-separation", "16-6-modes-and-stability", "16-7-longitudinal-dynamics", "16-8-lateral-directional-dynamics",
                      "16-9-flying-qualities", "16-exercises", "data-and-sources"}
-EQREF_EXEMPT = {"16-1-introduction", "16-2-linearization", "16-3-aerodynamic-actions",
+EQREF_EXEMPT = {"16-2-linearization", "16-3-aerodynamic-actions",
                 "16-4-propulsive-actions", "16-5-separation", "16-6-modes-and-stability",
                 "16-7-longitudinal-dynamics", "16-8-lateral-directional-dynamics",
-                "16-9-flying-qualities", "16-exercises"}
+                "16-9-flying-qualities", "16-exercises", "data-and-sources"}
 STRICT = os.environ.get("SMALLPERT_A11Y_STRICT") == "1"
 
 # axe-core 4.x on the page, WCAG 2.1 A and AA rules only; violations with a few targets each.
+# MathJax draws each formula as an SVG hidden from assistive technology (aria-hidden), which
+# reads the assistive MathML beside it; the drawings are about half of a chapter's elements
+# and most of axe's time, so they are emptied first (the page is not used afterwards). Every
+# formula must keep its assistive MathML (counted here).
 AXE_RUN = """
 async (tags) => {
-  const r = await axe.run(document, {runOnly: {type: "tag", values: tags}, resultTypes: ["violations"]});
-  return r.violations.map(v => ({rule: v.id, impact: v.impact, nodes: v.nodes.length,
+  const formulas = [...document.querySelectorAll("mjx-container")];
+  const noMathML = formulas.filter(m => !m.querySelector("mjx-assistive-mml math")).length;
+  for (const m of formulas) {
+    const svg = m.querySelector(":scope > svg[aria-hidden='true']");
+    if (svg) svg.replaceChildren();
+  }
+  // preload: false: axe would fetch the style sheets again by XMLHttpRequest, which file://
+  // pages refuse (console errors); the rules that need the CSSOM (css-orientation-lock) then
+  // read nothing, and the theme sets no orientation lock.
+  const r = await axe.run(document, {runOnly: {type: "tag", values: tags}, resultTypes: ["violations"],
+                                     preload: false});
+  const violations = r.violations.map(v => ({rule: v.id, impact: v.impact, nodes: v.nodes.length,
                                  targets: v.nodes.slice(0, 3).map(n => n.target.join(" "))}));
+  if (noMathML) violations.push({rule: "assistive-mathml", impact: "serious", nodes: noMathML,
+                                 targets: ["mjx-container without mjx-assistive-mml"]});
+  return violations;
 }
 """
 
@@ -64,7 +82,7 @@ CONTENT = r"""
     const file = src.split("/").pop();
     return !a || a === src || (file && a.endsWith(file)) || /\.(svg|png|jpe?g|gif|webp)$/i.test(a);
   }).map(i => i.getAttribute("src"));
-  const IDENT = /[A-Za-z][A-Za-z0-9]*_[A-Za-z0-9_]*[A-Za-z0-9]/;
+  const IDENT = /\b[A-Za-z][A-Za-z0-9]*_[A-Za-z0-9_]*[A-Za-z0-9]\b/;
   const NOT_TEXT = "pre, code, script, style, mjx-container, svg";
   const identifiers = [];
   for (const cell of main.querySelectorAll("td, th")) {

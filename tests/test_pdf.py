@@ -85,3 +85,15 @@ def test_long_code_lines_wrapped_not_clipped(pages):
     assert len(tails) > 0
     missing = [t for t in tails if re.sub(r"\s+", "", t) not in body]
     assert missing == [], f"ends of long code lines missing from the PDF: {missing[:10]}"
+
+
+def test_reference_part_and_index(pages):
+    """The notation page, the glossary and the index are in the PDF; the index lists the
+    glossary's terms and the notation page's entries, each with links named by their pages."""
+    body = re.sub(r"\s+", " ", "\n".join(pages[2:]))
+    for title in ("Notation", "Glossary", "Index"):
+        assert re.search(rf"\b{title}\b", body), title
+    last = max(i for i, p in enumerate(pages) if re.search(r"^\s*Index\s*$", p, re.M))
+    index = re.sub(r"\s+", " ", "\n".join(pages[last:]))
+    for entry in ("phugoid", "Dutch roll", "static margin", "primed derivative", "stability derivative"):
+        assert re.search(rf"\b{re.escape(entry)}: .*?Glossary", index), f"index entry {entry!r} missing"

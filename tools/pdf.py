@@ -99,6 +99,7 @@ def main(argv: list[str]) -> int:
         context.route(lambda url: not url.startswith(LOCAL),
                       lambda route: (outside.append(route.request.url), route.abort()))
         page = context.new_page()
+        page.set_default_timeout(300_000)  # the single page is the whole book: slow on a busy machine
         page.emulate_media(media="print")
         page.goto(page_html.as_uri(), wait_until="load")
         page.evaluate("() => window.MathJax && MathJax.startup.promise")

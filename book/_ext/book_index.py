@@ -57,39 +57,45 @@ def _anchor(uri: str) -> str:
     return "#" + uri.rsplit("#", 1)[-1]
 
 
-def _links(targets) -> str:
+def _links(targets, titles) -> str:
+    """Links to an entry's places, each named by the title of its page (paper has no page
+    numbers to give), the main ones in bold."""
     out = []
-    for n, (main, uri) in enumerate(targets, 1):
-        text = f"<strong>[{n}]</strong>" if main else f"[{n}]"
-        out.append(f'<a href="{html.escape(_anchor(uri))}">{text}</a>')
-    return ", ".join(out)
+    for main, uri in targets:
+        doc = uri.split("#document-", 1)[-1].split("#", 1)[0]
+        text = html.escape(titles.get(doc, doc))
+        out.append(f'<a href="{html.escape(_anchor(uri))}">{f"<strong>{text}</strong>" if main else text}</a>')
+    return "; ".join(out)
 
 
-def render_index(entries) -> str:
+def render_index(entries, titles) -> str:
     """Sphinx's grouped index (``IndexEntries.create_index``) as HTML for one page: a letter
-    heading per group, each entry with numbered links to its places."""
+    heading per group, each entry with links to its places (``titles``: document -> title)."""
     parts = ['<div class="book-index">']
     for letter, group in entries:
         parts.append(f'<h2 class="book-index-letter">{html.escape(letter)}</h2><ul class="book-index-entries">')
         for name, (targets, subitems, _key) in group:
             item = f"<li>{html.escape(name)}"
             if targets:
-                item += " " + _links(targets)
+                item += ": " + _links(targets, titles)
             if subitems:
-                item += "<ul>" + "".join(f"<li>{html.escape(sub)} {_links(t)}</li>" for sub, t in subitems) + "</ul>"
+                item += "<ul>" + "".join(f"<li>{html.escape(sub)}: {_links(t, titles)}</li>"
+                                         for sub, t in subitems) + "</ul>"
             parts.append(item + "</li>")
         parts.append("</ul>")
     parts.append("</div>")
     return "".join(parts)
 
 
-_INDEX_SECTION = re.compile(r'(<span id="document-genindex"></span>\s*<section[^>]*>.*?</h1>)', re.S)
+# the "Index" page's heading in the single page (h1 or h2, as the table of contents nests it)
+_INDEX_SECTION = re.compile(r'(<span id="document-genindex"></span>\s*<section[^>]*>\s*<h([12])>.*?</h\2>)', re.S)
 
 
 def _single_page_index(app, pagename, templatename, context, doctree) -> None:
     if app.builder.name != "singlehtml" or pagename != app.config.root_doc or "body" not in context:
         return
-    index = render_index(IndexEntries(app.env).create_index(app.builder))
+    titles = {doc: title.astext() for doc, title in app.env.titles.items()}
+    index = render_index(IndexEntries(app.env).create_index(app.builder), titles)
     body, n = _INDEX_SECTION.subn(lambda m: m.group(1) + index, context["body"], count=1)
     if n == 0:  # no genindex page in the table of contents: the index goes at the end
         body += ('<span id="document-genindex"></span><section id="index"><h1>Index</h1>'
