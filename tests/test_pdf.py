@@ -36,7 +36,9 @@ def pages() -> list[str]:
 def test_front_matter_and_every_chapter(pages):
     assert "Small perturbations of aircraft motion" in pages[0]
     assert "Contents" in pages[1]
-    titles = [json.loads(p.read_text(encoding="utf-8"))["cells"][0]["source"][0].lstrip("# ").strip()
+    # each chapter's title: the first "# " line of its first cell (a "(label)=" line may precede it)
+    titles = [next(line for line in "".join(json.loads(p.read_text(encoding="utf-8"))["cells"][0]["source"]).splitlines()
+                   if line.startswith("# "))[2:].strip()
               for p in sorted((ROOT / "book/notebooks").glob("*.ipynb"))]
     body = re.sub(r"\s+", " ", "\n".join(pages[2:]))
     missing = [t for t in titles if re.sub(r"\s+", " ", t) not in body]
