@@ -99,7 +99,7 @@ test-suite: $(ENV_STAMP)
 	scratch=$$(mktemp -d) && trap 'rm -rf "$$scratch"' EXIT && \
 	SMALLPERT_BOOK_DIR=$$scratch SMALLPERT_NBVAL_KERNELS=$(NBVAL_KERNELS) $(PY) -m pytest -q \
 	  -p no:cacheprovider -p tests.nbval_kernels -n 2 --dist loadfile --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval-sanitize.cfg \
-	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py \
+	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py --ignore=tests/test_a11y.py \
 	  --ignore=tests/test_pdf.py --ignore=tests/test_build.py tests book/notebooks
 
 # The build tool on tiny project trees (tests/test_build.py): every build there is a real
@@ -115,12 +115,13 @@ test-grading: $(ENV_STAMP)
 	$(PY) -m pytest -q -rs -p no:cacheprovider -n 2 --dist loadfile -m grading tests/test_grading.py tests/test_homework.py
 
 # Every page of the HTML book in headless Chromium, offline (tests/test_browser.py), and
-# every explorable moved by its slider (tests/test_explorables_browser.py), the two files
-# side by side, each with its own browser (two cores, two renderers); the
+# every explorable moved by its slider (tests/test_explorables_browser.py), and the
+# accessibility checks (tests/test_a11y.py: axe-core, alt text, 320 px reflow, ...), the files
+# on two workers, each with its own browser (two cores, two renderers); the
 # site is brought up to date first (incremental). Skips, and says so, without chromium.
 test-browser: html
 	@test -x $(CHROMIUM) || echo "test-browser: SKIPPED, no browser at $(CHROMIUM) (apt-get install -y chromium)"
-	$(PY) -m pytest -q -p no:cacheprovider -rs -n 2 --dist loadfile tests/test_browser.py tests/test_explorables_browser.py
+	$(PY) -m pytest -q -p no:cacheprovider -rs -n 2 --dist loadfile tests/test_a11y.py tests/test_browser.py tests/test_explorables_browser.py
 
 # The PDF read back with pdftotext (tests/test_pdf.py); builds the PDF first (slow).
 test-pdf: pdf
@@ -129,7 +130,7 @@ test-pdf: pdf
 
 unit: $(ENV_STAMP)
 	$(PY) -m pytest -q -p no:cacheprovider --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py \
-	  --ignore=tests/test_pdf.py tests
+	  --ignore=tests/test_a11y.py --ignore=tests/test_pdf.py tests
 
 # The property tests only, with fresh random examples on every run and many more of them
 # (the "explore" profile of tests/conftest.py). A failure prints the example and a

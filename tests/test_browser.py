@@ -9,133 +9,11 @@ in one browser session; each is inspected after MathJax has finished.
 
 from __future__ import annotations
 
-import os
-import re
 from pathlib import Path
 
 import pytest
 
 from browser_env import CHROMIUM, FLAGS, LOCAL, SITE
-
-AXE = Path(__file__).parent / "vendor" / "axe-core" / "axe.min.js"
-AXE_VERSION = "4.14.1"
-AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
-NARROW = 320  # CSS px, WCAG 1.4.10
-
-# The instructors' part (derivations checked, validation, errata): not "tables a student
-# reads" nor student prose. Pages are named by their file stem.
-INSTRUCTOR_PAGES = {"16-7a-stability-derivatives", "16-7b-other-aircraft", "16-8a-validation-cr2144",
-                    "16-8b-axes-inertia-navion", "errata"}
-
-# Pages that still fail a check that depends on the chapters' own work (alternative texts,
-# typeset tables, {eq}/{ref} links): the lead shrinks these sets as the chapters are merged;
-# a page that passes must be removed (test_exemptions_are_current fails otherwise).
-ALT_EXEMPT = {"16-2-linearization", "16-3-aerodynamic-actions", "16-4-propulsive-actions",
-              "16-5-separation", "16-6-modes-and-stability", "16-7-longitudinal-dynamics",
-              "16-7a-stability-derivatives", "16-8-lateral-directional-dynamics",
-              "16-9-flying-qualities", "16-exercises"}
-IDENTIFIER_EXEMPT = {"16-2-linearization", "16-3-aerodynamic-actions", "16-4-propulsive-actions",
-                     "16-5-separation", "16-6-modes-and-stability", "16-7-longitudinal-dynamics", "16-8-lateral-directional-dynamics",
-                     "16-9-flying-qualities", "16-exercises", "data-and-sources"}
-EQREF_EXEMPT = {"16-2-linearization", "16-3-aerodynamic-actions",
-                "16-4-propulsive-actions", "16-5-separation", "16-6-modes-and-stability",
-                "16-7-longitudinal-dynamics", "16-8-lateral-directional-dynamics",
-                "16-9-flying-qualities", "16-exercises", "data-and-sources"}
-STRICT = os.environ.get("SMALLPERT_A11Y_STRICT") == "1"
-
-# axe-core 4.x on the page, WCAG 2.1 A and AA rules only; violations with a few targets each.
-# MathJax draws each formula as an SVG hidden from assistive technology (aria-hidden), which
-# reads the assistive MathML beside it; the drawings are about half of a chapter's elements
-# and most of axe's time, so they are emptied first (the page is not used afterwards). Every
-# formula must keep its assistive MathML (counted here).
-AXE_RUN = """
-async (tags) => {
-  const formulas = [...document.querySelectorAll("mjx-container")];
-  const noMathML = formulas.filter(m => !m.querySelector("mjx-assistive-mml math")).length;
-  for (const m of formulas) {
-    const svg = m.querySelector(":scope > svg[aria-hidden='true']");
-    if (svg) svg.replaceChildren();
-  }
-  // preload: false: axe would fetch the style sheets again by XMLHttpRequest, which file://
-  // pages refuse (console errors); the rules that need the CSSOM (css-orientation-lock) then
-  // read nothing, and the theme sets no orientation lock.
-  const r = await axe.run(document, {runOnly: {type: "tag", values: tags}, resultTypes: ["violations"],
-                                     preload: false});
-  const violations = r.violations.map(v => ({rule: v.id, impact: v.impact, nodes: v.nodes.length,
-                                 targets: v.nodes.slice(0, 3).map(n => n.target.join(" "))}));
-  if (noMathML) violations.push({rule: "assistive-mathml", impact: "serious", nodes: noMathML,
-                                 targets: ["mjx-container without mjx-assistive-mml"]});
-  return violations;
-}
-"""
-
-# The chapter-dependent checks. Figure images: an alternative text that is empty, the
-# image's path or file name (myst-nb's default) is none. Table cells: a word with an
-# underscore (short_period, Cl_beta) outside code and typeset math is a program identifier.
-# Numbers "16.x" in prose (not code, math, headings, tables, Source-note asides, or a
-# caption's own number), with the kind of target their wording names.
-CONTENT = r"""
-() => {
-  const main = document.querySelector("main") || document.body;
-  const badAlt = [...main.querySelectorAll("img")].filter(i => {
-    const a = (i.getAttribute("alt") || "").trim(), src = i.getAttribute("src") || "";
-    const file = src.split("/").pop();
-    return !a || a === src || (file && a.endsWith(file)) || /\.(svg|png|jpe?g|gif|webp)$/i.test(a);
-  }).map(i => i.getAttribute("src"));
-  const IDENT = /\b[A-Za-z][A-Za-z0-9]*_[A-Za-z0-9_]*[A-Za-z0-9]\b/;
-  const NOT_TEXT = "pre, code, script, style, mjx-container, svg";
-  const identifiers = [];
-  for (const cell of main.querySelectorAll("td, th")) {
-    const w = document.createTreeWalker(cell, NodeFilter.SHOW_TEXT);
-    for (let n = w.nextNode(); n; n = w.nextNode()) {
-      if (n.parentElement.closest(NOT_TEXT)) continue;
-      const m = n.textContent.match(IDENT);
-      if (m) { identifiers.push(m[0] + " in '" + cell.textContent.trim().slice(0, 60) + "'"); break; }
-    }
-  }
-  const NUM = /16\.\d+[A-Za-z]?(?:\.\d+)?/g;
-  const KIND = /(Sections?|Tables?|Figures?|Figs?\.|Exercises?|[Cc]hapters?)\s*(?:16\.\d+[A-Za-z]?(?:\.\d+)?\s*(?:,|and|to|-|–|—)\s*)*$/;
-  const SKIP = NOT_TEXT + ", h1, h2, h3, h4, h5, h6, table, .source-note, nav, .headerlink";
-  const numbers = [];
-  const w = document.createTreeWalker(main, NodeFilter.SHOW_TEXT);
-  for (let n = w.nextNode(); n; n = w.nextNode()) {
-    const el = n.parentElement;
-    if (!el || el.closest(SKIP)) continue;
-    const t = n.textContent;
-    const cap = el.closest("figcaption");
-    for (const m of t.matchAll(NUM)) {
-      const before = t.slice(0, m.index);
-      if (cap && cap.textContent.trimStart().startsWith("Figure " + m[0])) continue;
-      const k = before.match(KIND);
-      numbers.push({kind: k ? k[1] : "", number: m[0], linked: !!el.closest("a"),
-                    context: t.slice(Math.max(0, m.index - 40), m.index + m[0].length + 10).trim()});
-    }
-  }
-  const ids = [...document.querySelectorAll("[id]")].map(e => e.id)
-    .filter(id => /^(equation-)?(eq|sec|fig|table)-16-/.test(id));
-  return {badAlt, identifiers, numbers, ids};
-}
-"""
-
-# At the narrow width: does the page scroll sideways, and what sticks out of the viewport
-# without a scrolling (or clipping) box around it.
-REFLOW = r"""
-() => {
-  const W = document.documentElement.clientWidth;
-  const out = [];
-  for (const el of document.querySelectorAll("body *")) {
-    const r = el.getBoundingClientRect();
-    if (r.right <= W + 1 || r.width === 0 || getComputedStyle(el).position === "fixed") continue;
-    let p = el.parentElement, boxed = false;
-    for (; p && p !== document.body; p = p.parentElement) {
-      const o = getComputedStyle(p);
-      if (["auto", "scroll", "hidden", "clip"].includes(o.overflowX) || o.position === "fixed") { boxed = true; break; }
-    }
-    if (!boxed) out.push(el.tagName.toLowerCase() + [...el.classList].map(c => "." + c).join("") + " to " + Math.round(r.right) + " px");
-  }
-  return {width: document.documentElement.scrollWidth, viewport: W, outside: out.slice(0, 8)};
-}
-"""
 
 # One pass over the rendered DOM; returns what the tests below assert on. Text inside
 # code (pre, code), scripts, styles and typeset math (mjx-container) is not prose.
@@ -208,7 +86,6 @@ def book():
         browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
         context = browser.new_context(viewport={"width": 1280, "height": 900},
                                       service_workers="block")
-        context.add_init_script(path=str(AXE))
 
         def refuse(route):
             outside.append(route.request.url)
@@ -224,12 +101,6 @@ def book():
             name = str(path.relative_to(SITE))
             page.goto(path.as_uri(), wait_until="load")
             pages[name] = page.evaluate(INSPECT)
-            pages[name]["axe"] = page.evaluate(AXE_RUN, AXE_TAGS)
-            pages[name].update(page.evaluate(CONTENT))
-            page.set_viewport_size({"width": NARROW, "height": 900})
-            page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
-            pages[name]["reflow"] = page.evaluate(REFLOW)
-            page.set_viewport_size({"width": 1280, "height": 900})
         browser.close()
     return {"pages": pages, "outside": outside, "failed": failed, "console": console}
 
@@ -284,106 +155,3 @@ def test_every_figure_captioned(book):
 
 def test_no_audit_cell_visible(book):
     assert _offenders(book, "auditCells") == {}, "audit cells (checks.*, ch.erratum) shown to the reader"
-
-
-# ---------------------------------------------------------------- accessibility
-
-def _stem(name: str) -> str:
-    return Path(name).stem
-
-
-def _student(name: str) -> bool:
-    return _stem(name) not in INSTRUCTOR_PAGES
-
-
-def _failing(book, found, exempt=frozenset()):
-    """{page: what failed} for the pages ``found(result)`` flags, less the exempt ones."""
-    out = {}
-    for name, r in book["pages"].items():
-        bad = found(name, r)
-        if bad and (STRICT or _stem(name) not in exempt):
-            out[name] = bad
-    return out
-
-
-def test_axe_core_reports_no_wcag_violation(book):
-    assert AXE.is_file() and f"axe v{AXE_VERSION}" in AXE.read_text(encoding="utf-8")[:200]
-    bad = _failing(book, lambda n, r: [f"{v['rule']} ({v['nodes']} nodes: {'; '.join(v['targets'])})"
-                                       for v in r["axe"]])
-    assert bad == {}, "axe-core WCAG 2.1 A/AA violations:\n" + "\n".join(f"{k}: {v}" for k, v in bad.items())
-
-
-def test_every_figure_has_a_text_alternative(book):
-    bad = _failing(book, lambda n, r: r["badAlt"], ALT_EXEMPT)
-    assert bad == {}, ("figure images whose alt is empty or a file name (set mystnb: image: alt:):\n"
-                       + "\n".join(f"{k}: {len(v)} images, e.g. {v[:3]}" for k, v in bad.items()))
-
-
-def test_no_page_scrolls_sideways_at_320px(book):
-    bad = _failing(book, lambda n, r: r["reflow"]["outside"] if r["reflow"]["width"] > r["reflow"]["viewport"] else [])
-    assert bad == {}, (f"pages wider than a {NARROW} px viewport, and what sticks out:\n"
-                       + "\n".join(f"{k}: {v}" for k, v in bad.items()))
-
-
-def test_no_program_identifier_in_a_table_students_read(book):
-    bad = _failing(book, lambda n, r: r["identifiers"] if _student(n) else [], IDENTIFIER_EXEMPT)
-    assert bad == {}, ("program identifiers in table cells (name the mode or symbol in words/math):\n"
-                       + "\n".join(f"{k}: {len(v)} cells, e.g. {v[:4]}" for k, v in bad.items()))
-
-
-def _targets(book) -> set[tuple[str, str]]:
-    """(kind, number) of every equation, section, table and figure the book has a target for:
-    equation-eq-16-147b -> ("eq", "16.147b"), sec-16-7-5 -> ("sec", "16.7.5"),
-    fig-16-7-root -> ("fig", "16.7"), table-16-1-bryan -> ("table", "16.1")."""
-    out = set()
-    for r in book["pages"].values():
-        for i in r["ids"]:
-            m = re.fullmatch(r"(?:equation-)?(eq|sec|fig|table)-16-(\d+[a-z]?)((?:-\d+[a-z]?)*)(-.*)?", i.lower())
-            if not m:
-                continue
-            kind, first, rest = m.group(1), m.group(2), m.group(3)
-            out.add((kind, "16." + first + (rest.replace("-", ".") if kind == "sec" else "")))
-    return out
-
-
-def _kind(word: str, number: str) -> str:
-    """The kind of target the prose names: "Figure 16.7" a figure, "Section 16.7.5" or
-    "chapter 16.3" a section, a bare "16.147b" an equation (a bare 16.x.y a section)."""
-    w = word.lower()
-    for prefix, kind in (("fig", "fig"), ("table", "table"), ("section", "sec"), ("chapter", "sec"),
-                         ("exercise", "exercise")):
-        if w.startswith(prefix):
-            return kind
-    return "sec" if number.count(".") == 2 else "eq"
-
-
-def test_equation_and_section_numbers_in_prose_are_links(book):
-    targets = _targets(book)
-
-    def bare(name, r):
-        if not _student(name):
-            return []
-        return [f"{x['number']} in '...{x['context']}...'" for x in r["numbers"]
-                if not x["linked"] and (_kind(x["kind"], x["number"]), x["number"].lower()) in targets]
-
-    bad = _failing(book, bare, EQREF_EXEMPT)
-    assert bad == {}, ("numbers in the prose that have a target but are not links ({eq}`eq-16-N`, {ref}`sec-16-x-y`):\n"
-                       + "\n".join(f"{k}: {len(v)}, e.g. {v[:4]}" for k, v in bad.items()))
-
-
-def test_exemptions_are_current(book):
-    """A page in an exemption set that passes its check must leave the set (so the sets only
-    shrink, and the lead sees when a chapter's work has landed)."""
-    if STRICT:
-        pytest.skip("SMALLPERT_A11Y_STRICT=1: the exemption sets are ignored")
-    targets = _targets(book)
-    checks = {
-        "ALT_EXEMPT": (ALT_EXEMPT, lambda n, r: r["badAlt"]),
-        "IDENTIFIER_EXEMPT": (IDENTIFIER_EXEMPT, lambda n, r: r["identifiers"]),
-        "EQREF_EXEMPT": (EQREF_EXEMPT, lambda n, r: [x for x in r["numbers"] if not x["linked"]
-                                                     and (_kind(x["kind"], x["number"]), x["number"].lower()) in targets]),
-    }
-    pages = {_stem(n): r for n, r in book["pages"].items()}
-    stale = [f"{label}: {stem}" for label, (exempt, found) in checks.items() for stem in sorted(exempt)
-             if stem in pages and not found(stem, pages[stem])]
-    assert stale == [], "pages that pass now; remove them from the exemption sets: " + ", ".join(stale)
