@@ -132,7 +132,7 @@ test-suite: $(DEV_STAMP)
 	scratch=$$(mktemp -d) && trap 'rm -rf "$$scratch"' EXIT && \
 	SMALLPERT_BOOK_DIR=$$scratch SMALLPERT_NBVAL_KERNELS=$(NBVAL_KERNELS) $(PY) -m pytest -q $(JUNIT) \
 	  -p no:cacheprovider -p tests.nbval_kernels -n 2 --dist loadfile --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval-sanitize.cfg \
-	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py --ignore=tests/test_student_pages.py \
+	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py --ignore=tests/test_student_pages.py --ignore=tests/test_a11y.py \
 	  --ignore=tests/test_pdf.py --ignore=tests/test_build.py tests book/notebooks
 
 # The build tool on tiny project trees (tests/test_build.py): every build there is a real
@@ -148,11 +148,13 @@ test-grading: $(DEV_STAMP)
 	$(PY) -m pytest -q -rs $(JUNIT) -p no:cacheprovider -n 2 --dist loadfile -m grading tests/test_grading.py tests/test_homework.py tests/test_student_pack.py tests/test_gradescope.py
 
 # Every page of the HTML book in headless Chromium, offline (tests/test_browser.py), and
-# every explorable moved by its slider (tests/test_explorables_browser.py), the two files
-# side by side, each with its own browser (two cores, two renderers); the
-# site is brought up to date first (incremental; not with SKIP=browser).
+# every explorable moved by its slider (tests/test_explorables_browser.py), the
+# accessibility checks (tests/test_a11y.py: axe-core, alt text, 320 px reflow, ...) and the
+# student's pages read as a textbook (tests/test_student_pages.py), on two workers, each
+# with its own browser (two cores, two renderers); the site is brought up to date first
+# (incremental; not with SKIP=browser).
 test-browser: $(DEV_STAMP) $(if $(filter browser,$(SKIPPED)),,html)
-	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs -n 2 --dist loadfile tests/test_browser.py tests/test_explorables_browser.py tests/test_student_pages.py
+	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs -n 2 --dist loadfile tests/test_a11y.py tests/test_browser.py tests/test_explorables_browser.py tests/test_student_pages.py
 
 # The PDF read back with pdftotext (tests/test_pdf.py); builds the PDF first (slow).
 test-pdf: $(DEV_STAMP) $(if $(filter browser,$(SKIPPED)),,pdf)
@@ -160,7 +162,7 @@ test-pdf: $(DEV_STAMP) $(if $(filter browser,$(SKIPPED)),,pdf)
 
 unit: $(DEV_STAMP)
 	$(PY) -m pytest -q -p no:cacheprovider --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py \
-	  --ignore=tests/test_pdf.py tests
+	  --ignore=tests/test_a11y.py --ignore=tests/test_pdf.py tests
 
 # The property tests only, with fresh random examples on every run and many more of them
 # (the "explore" profile of tests/conftest.py). A failure prints the example and a

@@ -35,7 +35,7 @@ from ..data.datafiles import record_read
 from ..errors import ModelError
 from ..linear.sweeps import batch_eigvals
 
-__all__ = ["Explorable", "FreeResponse", "load", "root_locus", "matrix_2x2"]
+__all__ = ["Explorable", "FreeResponse", "load", "root_locus", "matrix_2x2", "spoken"]
 
 def _js(name: str) -> str:
     """The text of a package file under ``smallpert/js/``: the pages' JavaScript, kept as
@@ -154,7 +154,62 @@ def _embed(name: str, layout, ready) -> str:
 # data-roots carries every root at full precision for the browser test.
 _TABLE_JS = _js("roots_table.js")
 
-_LOCUS_JS = _TABLE_JS + _js("locus.js")
+# Accessibility (WCAG 2.1: 4.1.2 name, role, value; 4.1.3 status messages): each slider
+# handle (noUiSlider's role="slider" element, inside the Bokeh view's shadow root) gets an
+# accessible name and a value text with the unit; a polite live region after the figure
+# announces the new roots after every move. noUiSlider itself moves the handle by one step
+# per arrow key.
+_A11Y_JS = """
+function roots_text(re, im) {
+  const order = [...re.keys()].filter(j => im[j] >= -1e-12).sort((a, b) => re[a] - re[b]);
+  return order.map(j => fmt(re[j]) + (Math.abs(im[j]) > 0 ? " plus or minus " + fmt(Math.abs(im[j])) + " j" : ""))
+              .join("; ") + " per second";
+}
+function a11y(sliders, host_name, names, units, message) {
+  const host = document.querySelector(`.smallpert-explorable[data-name="${host_name}"]`);
+  if (!host) return;
+  let live = host.querySelector(":scope > .sp-live");
+  if (!live) {
+    live = document.createElement("div");
+    live.className = "sp-live";
+    live.setAttribute("role", "status");
+    live.setAttribute("aria-live", "polite");
+    host.appendChild(live);
+  }
+  sliders.forEach((s, i) => {
+    const view = Bokeh.index.find_one(s);
+    const handle = view && view.shadow_el ? view.shadow_el.querySelector('[role="slider"]') : null;
+    if (!handle) return;
+    handle.setAttribute("aria-label", names[i]);
+    handle.setAttribute("aria-valuetext", `${+s.value.toPrecision(4)}${units[i] ? " " + units[i] : ""}`);
+  });
+  live.textContent = message;
+}
+"""
+
+# the lateral coefficients' sliders: the chapters pass the library's field names
+_SPOKEN = {"Cl_beta": ("C_l_β, dihedral effect", "per radian"), "Cn_beta": ("C_n_β, weathercock stability", "per radian")}
+_GREEK = {"beta": "β", "theta": "θ", "tau": "τ", "alpha": "α", "phi": "φ"}
+
+
+def spoken(parameter: str, unit: str | None = None) -> tuple[str, str]:
+    """The accessible name and unit of a slider labelled ``parameter``: the label up to its
+    first parenthesis or comma ("altitude h (m)" -> "altitude h", unit "m"), Greek names
+    spelt as letters (k_theta -> k_θ); ``unit`` overrides the unit found in the label."""
+    if parameter in _SPOKEN:
+        name, found = _SPOKEN[parameter]
+    else:
+        m = re.match(r"\s*([^(,]*?)\s*(?:\(([^)]*)\))?\s*(?:,.*)?$", parameter)
+        name, found = (m.group(1), m.group(2) or "") if m and m.group(1) else (parameter, "")
+        name = re.sub(r"(?<=_)(" + "|".join(_GREEK) + r")\b", lambda g: _GREEK[g.group(1)], name)
+        found = re.sub(r"\b(" + "|".join(_GREEK) + r")\b", lambda g: _GREEK[g.group(1)], found)
+    return name, found if unit is None else unit
+
+
+_LOCUS_JS = _TABLE_JS + _A11Y_JS + _js("locus.js") + """
+a11y([slider], host_name, spoken, units, `${spoken[0]} ${+v.toPrecision(4)}${units[0] ? " " + units[0] : ""}: roots `
+     + roots_text(re, im) + (levels.length ? `; ${levels[kk]}` : ""));
+"""
 
 
 _RESPONSE_JS = _js("response.js")
@@ -195,7 +250,7 @@ def _locus_panels(grid, now, n: int, parameter: str, thresholds, xlim, ylim):
         loc.y_range.start, loc.y_range.end = ylim
     loc.add_layout(Span(location=0, dimension="height", line_color="black", line_dash="dotted"))
     for j in range(n):
-        loc.line(f"re{j}", f"im{j}", source=grid, line_color="lightgray", line_width=2)
+        loc.line(f"re{j}", f"im{j}", source=grid, line_color="gray", line_width=2)
     loc.scatter("re", "im", source=now, size=10, color="crimson")
     sig = figure(title="real parts against the parameter", x_axis_label=parameter,
                  y_axis_label="Re (1/s)", **kw)
@@ -203,9 +258,9 @@ def _locus_panels(grid, now, n: int, parameter: str, thresholds, xlim, ylim):
     for j in range(n):
         sig.line("x", f"re{j}", source=grid, line_color="steelblue", line_width=2)
     for p, text in thresholds:
-        sig.add_layout(Span(location=float(p), dimension="height", line_color="darkorange", line_dash="dashed"))
+        sig.add_layout(Span(location=float(p), dimension="height", line_color="#b35806", line_dash="dashed"))
         sig.add_layout(Label(x=float(p), y=5, y_units="screen", text=f" {text}", text_font_size="9pt",
-                             text_color="darkorange"))
+                             text_color="#b35806"))
     return loc, sig
 
 
@@ -232,7 +287,8 @@ def _response_panel(name: str, grid_stack, x, response: FreeResponse, slider, pa
 def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *, parameter: str,
                value: float | None = None, thresholds=(), note: str = "",
                xlim=None, ylim=None, stack_of: Callable | None = None,
-               level: Callable[[np.ndarray], str] | None = None, response: FreeResponse | None = None) -> Explorable:
+               level: Callable[[np.ndarray], str] | None = None, response: FreeResponse | None = None,
+               unit: str | None = None) -> Explorable:
     """The root locus of A(p) over the grid ``values`` with a slider for p.
 
     Left: the tracked branches (lines) and the current roots (dots); right: the real part
@@ -266,7 +322,9 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
                     width=860, format="0[.]0000", name=f"{name}-slider")
     div = Div(text="", width=860, name=f"{name}-readout")
     cb = CustomJS(args=dict(slider=slider, grid=grid, now=now, cursor=cursor, div=div, nroots=n,
-                            label=parameter, err=err, levels=levels, note=f"<p>{note}</p>" if note else ""), code=_LOCUS_JS)
+                            label=parameter, err=err, levels=levels, note=f"<p>{note}</p>" if note else "",
+                            host_name=name, spoken=[spoken(parameter, unit)[0]], units=[spoken(parameter, unit)[1]]),
+                  code=_LOCUS_JS)
     slider.js_on_change("value", cb)
     layout = column(slider, row(loc, sig), div)
     if response is not None:
@@ -277,7 +335,10 @@ def root_locus(name: str, A_of: Callable[[float], np.ndarray] | None, values, *,
     return Explorable(name, _embed(name, layout, cb), error, x, roots)
 
 
-_MATRIX_JS = _TABLE_JS + _js("matrix_2x2.js")
+_MATRIX_JS = _TABLE_JS + _A11Y_JS + _js("matrix_2x2.js") + """
+a11y(sliders, host_name, sliders.map(s => "matrix entry " + s.title), sliders.map(() => "per second"),
+     `trace ${fmt(tr)}, determinant ${fmt(det)}: ${kind}; eigenvalues ` + roots_text(re, im));
+"""
 
 
 def matrix_2x2(name: str, A0, *, x0=(1.0, 0.0), t_max: float = 10.0, span: float = 2.0) -> Explorable:
@@ -301,14 +362,14 @@ def matrix_2x2(name: str, A0, *, x0=(1.0, 0.0), t_max: float = 10.0, span: float
     pl.add_layout(Span(location=0, dimension="height", line_color="black", line_dash="dotted"))
     pl.scatter("re", "im", source=now, size=10, color="crimson")
     ph = figure(title="phase plane", x_axis_label="x1", y_axis_label="x2", x_range=(-2, 2), y_range=(-2, 2), **kw)
-    ph.multi_line("xs", "ys", source=eig, line_color="darkorange", line_dash="dashed")
+    ph.multi_line("xs", "ys", source=eig, line_color="#b35806", line_dash="dashed")
     ph.line("x1", "x2", source=resp, line_color="steelblue", line_width=2)
     tr = figure(title="free response", x_axis_label="t", y_range=(-2, 2), **kw)
     tr.line("t", "x1", source=resp, legend_label="x1", line_color="steelblue", line_width=2)
     tr.line("t", "x2", source=resp, legend_label="x2", line_color="seagreen", line_width=2)
     div = Div(text="", width=870, name=f"{name}-readout")
     cb = CustomJS(args=dict(sliders=sliders, now=now, resp=resp, eig=eig, div=div, x0=list(map(float, x0)),
-                            tmax=float(t_max)), code=_MATRIX_JS)
+                            tmax=float(t_max), host_name=name), code=_MATRIX_JS)
     for s in sliders:
         s.js_on_change("value", cb)
     layout = column(row(*sliders), row(pl, ph, tr), div)
