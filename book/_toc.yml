@@ -26,3 +26,8 @@ parts:
       - file: notebooks/16-8a-validation-cr2144
       - file: notebooks/16-8b-axes-inertia-navion
       - file: errata
+  - caption: "Reference"
+    chapters:
+      - file: notebooks/notation
+      - file: notebooks/glossary
+      - file: genindex
