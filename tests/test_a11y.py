@@ -35,17 +35,10 @@ INSTRUCTOR_PAGES = {"16-7a-stability-derivatives", "16-7b-other-aircraft", "16-8
 # Pages that still fail a check that depends on the chapters' own work (alternative texts,
 # typeset tables, {eq}/{ref} links): the lead shrinks these sets as the chapters are merged;
 # a page that passes must be removed (test_exemptions_are_current fails otherwise).
-ALT_EXEMPT = {"16-2-linearization", "16-3-aerodynamic-actions", "16-4-propulsive-actions",
-              "16-5-separation", "16-6-modes-and-stability", "16-7-longitudinal-dynamics",
-              "16-7a-stability-derivatives", "16-8-lateral-directional-dynamics",
-              "16-9-flying-qualities", "16-exercises"}
-IDENTIFIER_EXEMPT = {"16-2-linearization", "16-3-aerodynamic-actions", "16-4-propulsive-actions",
-                     "16-5-separation", "16-6-modes-and-stability", "16-7-longitudinal-dynamics", "16-8-lateral-directional-dynamics",
-                     "16-9-flying-qualities", "16-exercises", "data-and-sources"}
-EQREF_EXEMPT = {"16-2-linearization", "16-3-aerodynamic-actions",
-                "16-4-propulsive-actions", "16-5-separation", "16-6-modes-and-stability",
-                "16-7-longitudinal-dynamics", "16-8-lateral-directional-dynamics",
-                "16-9-flying-qualities", "16-exercises", "data-and-sources"}
+ALT_EXEMPT: set[str] = set()
+IDENTIFIER_EXEMPT = {"16-9-flying-qualities", "data-and-sources"}
+EQREF_EXEMPT = {"16-3-aerodynamic-actions", "16-5-separation", "16-6-modes-and-stability",
+                "16-8-lateral-directional-dynamics", "16-9-flying-qualities", "16-exercises"}
 STRICT = os.environ.get("SMALLPERT_A11Y_STRICT") == "1"
 
 # axe-core 4.x on the page, WCAG 2.1 A and AA rules only; violations with a few targets each.
@@ -191,7 +184,10 @@ def _stem(name: str) -> str:
 
 
 def _student(name: str) -> bool:
-    return _stem(name) not in INSTRUCTOR_PAGES
+    """A page of the student's book: not the instructors' part (its checks pages included), not
+    the index (which lists each symbol as typed in the chapters' index entries)."""
+    stem = _stem(name)
+    return stem not in INSTRUCTOR_PAGES and not stem.startswith("instructors-") and stem != "genindex"
 
 
 def _failing(book, found, exempt=frozenset()):

@@ -168,7 +168,8 @@ def check_response(page, name, v, s):
     A = models()[name](r["grid"])
     for i in (0, len(r["t"]) // 3, len(r["t"]) - 1):
         expected = (expm(A * r["t"][i]) @ np.array(x0))[rows]
-        assert np.allclose([y[i] for y in r["y"]], expected, rtol=1e-8, atol=1e-10 * max(map(abs, x0)))
+        # the page's data are written to 1e-9 (explorables._stable: robust to the CPU's kernels)
+        assert np.allclose([y[i] for y in r["y"]], expected, rtol=1e-8, atol=1e-9 + 1e-10 * max(map(abs, x0)))
 
 
 @pytest.mark.parametrize("stem", [s for s in PAGES if s != "16-6-modes-and-stability"])

@@ -133,7 +133,7 @@ def reproducible_svg(svg: str, prefix: str) -> str:
     parts = _SVG_SCALE.split(svg)
     scales = _SVG_SCALE.findall(svg)
     out = [_SVG_NUMBER.sub(_round_number, part) for part in parts]
-    return "".join(p + s for p, s in zip(out, scales + [""]))
+    return "".join(p + s for p, s in zip(out, scales + [""], strict=True))
 
 
 def published_table(chapter: str, stem: str) -> str:

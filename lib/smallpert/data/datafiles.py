@@ -86,12 +86,6 @@ def read_toml(path: Path, *, what: str, error=DataError) -> dict:
         raise error("arrays or tables nested too deeply to be data", file=shown) from None
 
 
-def record_read(path: Path) -> None:
-    """Note that this process read the package file ``path`` (e.g. an explorable's
-    JavaScript): the build re-executes the chapter when it changes."""
-    _LOADED.add(str(Path(path).resolve()))
-
-
 def record_listing(folder: Path) -> None:
     """Note that this process listed ``folder`` (the build then re-executes the chapter when a
     file is added to it or removed, not only when a file it read changes)."""
@@ -99,8 +93,9 @@ def record_listing(folder: Path) -> None:
 
 
 def record_read(path: Path) -> None:
-    """Note that this process read ``path`` (a file that is not a data file, e.g. a table another
-    chapter published): the build then re-executes the chapter when that file changes."""
+    """Note that this process read ``path``, a file that is not a data file (an explorable's
+    JavaScript, a table another chapter published): the build re-executes the chapter when
+    that file changes."""
     _LOADED.add(str(Path(path).resolve()))
 
 
