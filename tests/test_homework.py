@@ -463,3 +463,61 @@ def test_doublet_law_sampled_inside_each_pulse():
             assert np.any((t > start + 0.01) & (t < start + v["duration"])), (k, start)
     with pytest.raises(CheckFailure):
         Checker("ex16-3", SID)("delta_e", np.zeros(len(homework.T_DOUBLET)))
+
+
+# --- hw16-9: the yaw damper (16.9.7) ---------------------------------------------------------------
+
+def test_hw16_9_closed_loop_independently():
+    """The reference gains checked with python-control, not with smallpert.control_design: the
+    rudder loop closed by control.feedback on the lateral model (washout as a transfer
+    function) has the reference Dutch roll among its poles, at the target damping."""
+    import control
+
+    from smallpert.analysis import lateral_analysis
+
+    for k in (1, 2, 3, 4, 5, 16, 36):
+        v = homework.variant("hw16-9", index=k)
+        r = refs("hw16-9", k)
+        _, A, B, _ = lateral_analysis(homework.flight_condition(v))
+        G = control.ss(A, B[:, [1]], np.eye(4)[[0]], 0)  # delta_r -> r
+        for gain, lam, H in ((r["k_r"], r["lambda_dr_kr"], control.tf([1], [1])),
+                             (r["k_r_wo"], r["lambda_dr_wo"], control.tf([1, 0], [1, 1 / v["tau"]]))):
+            # delta_r = +k r: positive feedback in control's sign convention
+            poles = control.poles(control.feedback(G, gain * H, sign=+1))
+            assert np.min(np.abs(poles - lam)) < 1e-6 * abs(lam), (k, poles, lam)
+            assert -lam.real / abs(lam) == pytest.approx(v["zeta_target"], abs=1e-9)
+        assert r["k_r"] > 0 and r["k_r_wo"] > 0
+        # the smallest gain: no lower gain on a fine grid reaches the target
+        for gain, H in ((r["k_r"], control.tf([1], [1])), (r["k_r_wo"], control.tf([1, 0], [1, 1 / v["tau"]]))):
+            for g in np.linspace(0.0, gain, 25)[:-1]:
+                p = control.poles(control.feedback(G, g * H, sign=+1))
+                osc = p[p.imag > 1e-9]
+                assert np.all(-osc.real / np.abs(osc) < v["zeta_target"] + 1e-9) or len(osc) > 1, (k, g)
+
+
+def test_hw16_9_targets_within_reach():
+    """Every variant's target lies between the open-loop damping and what both dampers reach."""
+    for k in range(1, N_VARIANTS + 1):
+        v = homework.variant("hw16-9", index=k)
+        r = refs("hw16-9", k)
+        assert r["zeta_dr_open"] < v["zeta_target"], k
+        assert 4.0 <= v["tau"] <= 8.0 and 0.1 < r["k_r"] < 4.0 and 0.1 < r["k_r_wo"] < 4.0, k
+
+
+def test_hw16_9_classic_mistakes_score_less():
+    sid = ids_for("hw16-9", (1,))[0]
+    full = sum(r["max_points"] for r in score("hw16-9", sid, solve("hw16-9", sid)).values())
+    a = solve("hw16-9", sid)
+    _, wrong = ref.reference("hw16-9", sid)
+    a["k_r_wo"] = a["k_r"]  # the washout forgotten
+    a["lambda_dr_wo"] = a["lambda_dr_kr"]
+    bad = failing("hw16-9", a, sid)
+    assert set(bad) == {"yaw damper with washout: k_r_wo", "yaw damper with washout: lambda_dr_wo"}
+    assert all("plain yaw damper" in m for m in bad.values())
+    a = solve("hw16-9", sid)
+    a["k_r"] = -a["k_r"]
+    a["lambda_dr_kr"] = wrong["lambda_dr_kr"]["open_loop"]
+    bad = failing("hw16-9", a, sid)
+    assert "sign is wrong" in bad["yaw damper: k_r"] and "open-loop root" in bad["yaw damper: lambda_dr_kr"]
+    rows = score("hw16-9", sid, a)
+    assert sum(r["points"] for r in rows.values()) == full - 2  # partial credit: the spiral root still counts

@@ -42,7 +42,7 @@ AUTOGRADER = ROOT / "book" / "homework" / "autograder"
 SECRET = [ROOT / "book" / "homework" / "autograder", ROOT / "book" / "homework" / "solutions",
           ROOT / "chapters" / "homework", ROOT / "tests"]
 STUDENT_ID = re.compile(r"""^STUDENT_ID\s*=\s*(["'])([^"'\n]{0,64})\1""", re.M)
-EXERCISE = re.compile(r"""Checker\(\s*["'](ex16-\d)["']""")
+EXERCISE = re.compile(r"""Checker\(\s*["']((?:ex|hw)16-\d)["']""")
 MAX_ANSWERS = 20_000_000  # bytes of exported answers accepted
 
 

@@ -229,7 +229,9 @@ def main(argv=None) -> int:
     if args.out:
         OUT, STATE = args.out, args.out / ".build-state.json"
     t0 = time.perf_counter()
-    masters = sorted(MASTERS.glob("ex16-*.md"), key=lambda p: int(p.stem.split("-")[1]))
+    # ex16-N (Exercises 16.1-16.8) and hw16-N (homework for 16.2-16.6, 16.9), by the number after "16-"
+    masters = sorted([*MASTERS.glob("ex16-*.md"), *MASTERS.glob("hw16-*.md")],
+                     key=lambda p: (int(p.stem.split("-")[1]), p.stem))
     if args.exercises:
         unknown = sorted(set(args.exercises) - {p.stem for p in masters})
         if unknown:

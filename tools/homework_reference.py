@@ -287,3 +287,64 @@ def right_letter(exercise: str, k: int, name: str) -> str:
     """The letter under which variant k's notebook shows the right option."""
     order = hw.option_order(exercise, k, name)
     return "abcd"[order.index(MC_RIGHT[exercise, name])]
+
+
+# --- hw16-N (16.2-16.6 and 16.9) --------------------------------------------------------------
+
+def _first_gain(zeta_of_gain, target, k_max=4.0, step=0.05):
+    """The smallest gain in [0, k_max] where zeta reaches the target: a scan brackets the
+    first crossing, brentq (smallpert.control_design.gain_for_damping) refines it."""
+    from smallpert import control_design as cd
+
+    ks = np.arange(0.0, k_max + step / 2, step)
+    for i, k in enumerate(ks):
+        if zeta_of_gain(k) >= target:
+            break
+    else:
+        raise RuntimeError(f"zeta {target} not reached between gains 0 and {k_max}")
+    if i == 0:
+        raise RuntimeError(f"the open loop already has zeta >= {target}")
+    return cd.gain_for_damping(zeta_of_gain, target, ks[i - 1], ks[i]).gain
+
+
+def _dutch_roll_root(A_cl):
+    """The closed-loop Dutch roll (upper half-plane): of the oscillatory pairs, the one whose
+    eigenvector has the largest sideslip share; the sideslip must single it out."""
+    from smallpert import control_design as cd
+
+    w, V = np.linalg.eig(A_cl)
+    pairs = [i for i in range(len(w)) if w[i].imag > 1e-9]
+    shares = sorted(((cd.dutch_roll_share(np.abs(V[:4, i])), i) for i in pairs), reverse=True)
+    if len(shares) > 1 and shares[1][0] > 0.5 * shares[0][0]:
+        raise RuntimeError(f"two pairs with sideslip: {w[[i for _, i in shares]]}")
+    return complex(w[shares[0][1]])
+
+
+def _ref_hw16_9(v):
+    from smallpert import control_design as cd
+    from smallpert.analysis import lateral_analysis
+    from smallpert.modes import modes_by_name
+
+    fc = flight_condition(v)
+    d, A, B, modes = lateral_analysis(fc)
+    ml = modes_by_name(modes)
+    R, DR = 0, 1  # state r, input delta_r (16.244)
+    dr = ml["dutch_roll"]
+    plain = lambda k: cd.single_loop(A, B, DR, R, k)  # noqa: E731
+    wo = lambda k: cd.washout_loop(A, B, DR, R, k, v["tau"])  # noqa: E731
+    k_r = _first_gain(lambda k: cd.pair_damping(_dutch_roll_root(plain(k)))[0], v["zeta_target"])
+    k_wo = _first_gain(lambda k: cd.pair_damping(_dutch_roll_root(wo(k)))[0], v["zeta_target"])
+    lam_kr, lam_wo = _dutch_roll_root(plain(k_r)), _dutch_roll_root(wo(k_wo))
+    real = sorted((z.real for z in np.linalg.eigvals(plain(k_r)) if abs(z.imag) < 1e-9), key=abs)
+    lam_open = complex(dr.eigenvalue.real, abs(dr.eigenvalue.imag))
+    r = dict(zeta_dr_open=dr.zeta, omega_n_dr_open=dr.omega_n, k_r=k_r, lambda_dr_kr=lam_kr,
+             lambda_spiral_kr=real[0], k_r_wo=k_wo, lambda_dr_wo=lam_wo)
+    wrong = dict(k_r={"sign": -k_r}, k_r_wo={"no_washout": k_r, "sign": -k_wo},
+                 lambda_dr_kr={"open_loop": lam_open, "conjugate": lam_kr.conjugate()},
+                 lambda_spiral_kr={"open_loop": ml["spiral"].eigenvalue.real},
+                 lambda_dr_wo={"no_washout": lam_kr, "open_loop": lam_open, "conjugate": lam_wo.conjugate()})
+    return r, wrong
+
+
+_REFERENCES.update({"hw16-9": _ref_hw16_9})
+MC_RIGHT.update({("hw16-9", "mc_washout"): 1})

@@ -66,6 +66,8 @@ def _draw(exercise: str, k: int) -> dict:
     ``weight`` scales mass and inertias; the aircraft then flies the same lift coefficient
     at U0 * sqrt(weight) (same altitude, so the same density), the coefficients kept."""
     rng = random.Random(f"smallpert-homework:{exercise}:{k}")
+    if exercise in _DRAW_HW:  # the hw16-N exercises (16.2-16.6, 16.9) draw their own (end of module)
+        return _DRAW_HW[exercise](rng, k, dict(SOURCE[exercise]))
     u = lambda a, b, nd=3: round(rng.uniform(a, b), nd)  # noqa: E731
     v = dict(SOURCE[exercise])
     w = u(0.85, 1.10)
@@ -692,3 +694,70 @@ def modes_of_matrix(A, U0: float, cbar: float) -> dict:
             m = mb[n]
             out.update({f"zeta_{s}": m.zeta, f"omega_n_{s}": m.omega_n, f"T_{s}": m.period, f"t_half_{s}": m.t_half})
     return out
+
+
+# --- homework hw16-N (16.2-16.6 and 16.9): variants, answers, multiple choices ----------------
+# Kept in one block so that the ex16-N definitions above stay as they are.
+
+HW_EXERCISES = ("hw16-9",)
+EXERCISES = EXERCISES + HW_EXERCISES
+
+SOURCE.update({
+    # 16.9.7: the chapter's yaw damper (condition 2, zeta 0.30, washout 6 s) is variant 0
+    "hw16-9": dict(aircraft="b747", condition="2", weight=1.0, speed=1.0, zeta_target=0.30, tau=6.0),
+})
+
+
+def _weight_and_speed(rng, v):
+    """The weight (0.85-1.10, never within 2 % of 1) and an independent speed (qbar/I drawn
+    0.80-1.25 of the data's, never within 4 % of 1), as the ex16-N variants draw them."""
+    w = round(rng.uniform(0.85, 1.10), 3)
+    v["weight"] = w if abs(w - 1.0) >= 0.02 else round(w + (0.04 if w >= 1.0 else -0.04), 3)
+    r = round(rng.uniform(0.80, 1.25), 3)
+    r = r if abs(r - 1.0) >= 0.04 else round(r + (0.08 if r >= 1.0 else -0.08), 3)
+    v["speed"] = round(math.sqrt(v["weight"] * r), 4)
+    return v
+
+
+def _draw_hw16_9(rng, k, v):
+    # every B747 condition in turn; a damping target and a washout time constant each (the
+    # ranges keep the target within reach of the washed-out damper: tests/test_homework.py)
+    v = _weight_and_speed(rng, v)
+    c = ("2", "5", "7", "9", "10")[(k - 1) % 5]
+    lo, hi = (0.16, 0.22) if c == "2" else (0.20, 0.35)  # the approach condition's damper reaches less
+    v.update(condition=c, zeta_target=round(rng.uniform(lo, hi), 2), tau=round(rng.uniform(4.0, 8.0), 1))
+    return v
+
+
+_DRAW_HW = {"hw16-9": _draw_hw16_9}
+
+ANSWERS.update({
+    "hw16-9": {"zeta_dr_open": _a(), "omega_n_dr_open": _a(unit="1/s"),
+               "k_r": _a(rtol=1e-3, unit="s", mistakes=("sign",)),
+               "lambda_dr_kr": _a(complex=True, rtol=1e-3, atol=1e-6, unit="1/s", mistakes=("open_loop", "conjugate")),
+               "lambda_spiral_kr": _a(rtol=1e-3, atol=1e-6, unit="1/s", mistakes=("open_loop",)),
+               "k_r_wo": _a(rtol=1e-3, unit="s", mistakes=("no_washout", "sign")),
+               "lambda_dr_wo": _a(complex=True, rtol=1e-3, atol=1e-6, unit="1/s",
+                                  mistakes=("no_washout", "open_loop", "conjugate")),
+               "mc_washout": _mc("a", "b", "c", "d")},
+})
+
+HINTS.update({
+    "sign": "the sign is wrong: with the loop delta_r = k_r r of the statement and N_dr < 0 (positive "
+            "rudder yaws the nose left), the gain that opposes the yaw rate is positive.",
+    "open_loop": "this is the open-loop root: close the loop (A + k_r b e_r^T) at your gain first.",
+    "no_washout": "this is what the plain yaw damper gives: the washout adds a state (the filter's) and "
+                  "changes both the gain and the root.",
+})
+
+MC.update({
+    "mc_washout": ("Why do yaw dampers feed the yaw rate through a washout s/(s + 1/tau)?",
+                   ("because the washout adds phase lead at the Dutch-roll frequency, so the same gain gives "
+                    "more damping than the plain loop",
+                    "because in a steady turn the yaw rate is constant: the plain damper would hold rudder "
+                    "against every turn, while the washout blocks a steady yaw rate and passes the Dutch roll",
+                    "because the rudder's actuator cannot follow a yaw-rate signal faster than tau, so the "
+                    "filter keeps the rudder from saturating",
+                    "because without the filter the spiral root turns oscillatory and the closed loop loses "
+                    "its spiral mode altogether")),
+})
