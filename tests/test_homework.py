@@ -157,7 +157,8 @@ def test_every_answer_depends_on_the_variant(ex):
 def test_variants_span_conditions():
     conds = {homework.variant("ex16-1", index=k)["condition"] for k in range(1, N_VARIANTS + 1)}
     assert conds == {"2", "5", "9", "10"}
-    weights = [homework.variant(ex, index=k)["weight"] for ex in EXERCISES for k in range(1, N_VARIANTS + 1)]
+    weights = [homework.variant(ex, index=k)["weight"] for ex in EXERCISES for k in range(1, N_VARIANTS + 1)
+               if "weight" in homework.SOURCE[ex]]  # hw16-2 has no aircraft
     assert min(abs(w - 1.0) for w in weights) >= 0.02  # never the book's own numbers
 
 
@@ -521,3 +522,54 @@ def test_hw16_9_classic_mistakes_score_less():
     assert "sign is wrong" in bad["yaw damper: k_r"] and "open-loop root" in bad["yaw damper: lambda_dr_kr"]
     rows = score("hw16-9", sid, a)
     assert sum(r["points"] for r in rows.values()) == full - 2  # partial credit: the spiral root still counts
+
+
+# --- hw16-2: linearizing a force equation about a steady climbing turn (16.2) ----------------------
+
+def test_hw16_2_reference_against_the_library_derivation():
+    """The reference's own sympy Taylor expansion agrees with smallpert.symbolic's 16.21 + 16.28
+    (a separate derivation) at every variant's reference, and its body rates satisfy the
+    gimbal equations 16.10c with Phi_dot = Theta_dot = 0."""
+    import sympy as sp
+
+    from smallpert.symbolic import linearize as lz
+
+    lin, dG = lz.linear_translational(), lz.gravity_perturbation()
+    by_name = {str(k): x for k, x in lz.PERT.items()}
+    pert = [by_name[n] for n in ("U", "V", "W", "P", "Q", "R", "Theta", "Phi")]
+    syms = {str(s): s for e in [*lin, *dG] for s in e.free_symbols}
+    grads = []  # per equation: d(acceleration)/d(perturbation), 16.21 with Delta F_G from 16.28
+    for i in range(3):
+        acc = sp.solve(lin[i].subs(syms[f"\\Delta {'XYZ'[i]}_G"], dG[i]), syms[f"\\dot{{{'uvw'[i]}}}"])[0]
+        grads.append([sp.diff(acc, x) for x in pert])
+    for k in range(1, N_VARIANTS + 1):
+        v = homework.variant("hw16-2", index=k)
+        r = refs("hw16-2", k)
+        i = "XYZ".index(v["equation"])
+        P0, Q0, R0 = r["rates0"]
+        th, ph, om = (math.radians(v[n]) for n in ("theta0_deg", "phi0_deg", "psidot_deg_s"))
+        # 16.10c: P = Phi_dot - Psi_dot sin Theta, Q = Psi_dot sin Phi cos Theta (Theta_dot = 0), ...
+        assert np.allclose([P0, Q0, R0], [-om * math.sin(th), om * math.sin(ph) * math.cos(th),
+                                          om * math.cos(ph) * math.cos(th)], rtol=1e-12)
+        at = {lz.U0: v["U0"], lz.V0: 0, lz.W0: v["U0"] * math.tan(math.radians(v["alpha0_deg"])), lz.P0: P0,
+              lz.Q0: Q0, lz.R0: R0, lz.Theta0: th, lz.Phi0: ph, syms["g"]: 9.80665}
+        c = [float(d.subs(at)) for d in grads[i]]
+        assert np.allclose(c[:6], r["c_motion"], rtol=1e-10, atol=1e-12), (k, c, r["c_motion"])
+        assert np.allclose(c[6:], r["c_attitude"], rtol=1e-10, atol=1e-12), (k, c, r["c_attitude"])
+
+
+def test_hw16_2_classic_mistakes_score_less():
+    sid = next(s for s in (f"s{j:05d}" for j in range(500)) if homework.variant("hw16-2", s)["equation"] == "Z")
+    a = solve("hw16-2", sid)
+    _, wrong = ref.reference("hw16-2", sid)
+    a["c_motion"] = wrong["c_motion"]["no_reference_rates"]
+    a["c_attitude"] = wrong["c_attitude"]["wings_level"]
+    a["rates0"] = wrong["rates0"]["degrees"]
+    bad = failing("hw16-2", a, sid)
+    assert set(bad) == {"reference body rates", "linear coefficients: c_motion", "linear coefficients: c_attitude"}
+    assert "straight climb" in bad["linear coefficients: c_motion"]
+    assert "wings level" in bad["linear coefficients: c_attitude"] and "180/pi" in bad["reference body rates"]
+    # the sign of the weight's theta term flipped: c_attitude fails, c_motion still scores
+    a = solve("hw16-2", sid)
+    a["c_attitude"] = a["c_attitude"] * np.array([-1.0, 1.0])
+    assert set(failing("hw16-2", a, sid)) == {"linear coefficients: c_attitude"}

@@ -346,5 +346,38 @@ def _ref_hw16_9(v):
     return r, wrong
 
 
-_REFERENCES.update({"hw16-9": _ref_hw16_9})
-MC_RIGHT.update({("hw16-9", "mc_washout"): 1})
+def hw16_2_reference_rates(v):
+    """(P0, Q0, R0) of the steady turn: the gimbal equations with Phi_dot = Theta_dot = 0 and
+    Psi_dot = the turn rate: P0 = -Psi_dot sin Theta0, Q0 = Psi_dot sin Phi0 cos Theta0,
+    R0 = Psi_dot cos Phi0 cos Theta0."""
+    th, ph, om = (math.radians(v[k]) for k in ("theta0_deg", "phi0_deg", "psidot_deg_s"))
+    return np.array([-om * math.sin(th), om * math.sin(ph) * math.cos(th), om * math.cos(ph) * math.cos(th)])
+
+
+def _ref_hw16_2(v):
+    """An independent first-order Taylor expansion (sympy Jacobian) of the body-axis force
+    equation, written out here from Newton's law in rotating axes and the weight's body
+    components, about the variant's steady turn (V0 = 0, W0 = U0 tan alpha0)."""
+    import sympy as sp
+
+    U, V, W, P, Q, R, Th, Ph, g = sp.symbols("U V W P Q R Theta Phi g")
+    # (U', V', W') = F/m - Omega x V, the weight (-sin Th, cos Th sin Ph, cos Th cos Ph) g
+    acc = {"X": -(Q * W - R * V) - g * sp.sin(Th), "Y": -(R * U - P * W) + g * sp.cos(Th) * sp.sin(Ph),
+           "Z": -(P * V - Q * U) + g * sp.cos(Th) * sp.cos(Ph)}[v["equation"]]
+    P0, Q0, R0 = hw16_2_reference_rates(v)
+    ref = {U: v["U0"], V: 0.0, W: v["U0"] * math.tan(math.radians(v["alpha0_deg"])), P: P0, Q: Q0, R: R0,
+           Th: math.radians(v["theta0_deg"]), Ph: math.radians(v["phi0_deg"]), g: 9.80665}
+    grad = lambda f, xs: np.array([float(sp.diff(f, x).subs(ref)) for x in xs])  # noqa: E731
+    c_motion, c_att = grad(acc, (U, V, W, P, Q, R)), grad(acc, (Th, Ph))
+    at_straight = {**ref, P: 0.0, Q: 0.0, R: 0.0}
+    r = dict(rates0=np.array([P0, Q0, R0]), c_motion=c_motion, c_attitude=c_att)
+    wrong = dict(rates0={"degrees": np.degrees([P0, Q0, R0])},
+                 c_motion={"no_reference_rates": np.array([float(sp.diff(acc, x).subs(at_straight))
+                                                           for x in (U, V, W, P, Q, R)])},
+                 c_attitude={"wings_level": np.array([float(sp.diff(acc, x).subs({**ref, Ph: 0.0}))
+                                                      for x in (Th, Ph)])})
+    return r, wrong
+
+
+_REFERENCES.update({"hw16-2": _ref_hw16_2, "hw16-9": _ref_hw16_9})
+MC_RIGHT.update({("hw16-2", "mc_products"): 0, ("hw16-9", "mc_washout"): 1})

@@ -699,10 +699,12 @@ def modes_of_matrix(A, U0: float, cbar: float) -> dict:
 # --- homework hw16-N (16.2-16.6 and 16.9): variants, answers, multiple choices ----------------
 # Kept in one block so that the ex16-N definitions above stay as they are.
 
-HW_EXERCISES = ("hw16-9",)
+HW_EXERCISES = ("hw16-2", "hw16-9")
 EXERCISES = EXERCISES + HW_EXERCISES
 
 SOURCE.update({
+    # 16.2: a steady climbing turn (the force equation X, Y or Z linearized about it)
+    "hw16-2": dict(equation="Y", U0=100.0, alpha0_deg=5.0, theta0_deg=8.0, phi0_deg=30.0, psidot_deg_s=2.0),
     # 16.9.7: the chapter's yaw damper (condition 2, zeta 0.30, washout 6 s) is variant 0
     "hw16-9": dict(aircraft="b747", condition="2", weight=1.0, speed=1.0, zeta_target=0.30, tau=6.0),
 })
@@ -729,9 +731,23 @@ def _draw_hw16_9(rng, k, v):
     return v
 
 
-_DRAW_HW = {"hw16-9": _draw_hw16_9}
+def _draw_hw16_2(rng, k, v):
+    # the equation in turn; a steady climbing turn: speed, incidence, pitch, bank (either way), turn rate
+    u = lambda a, b, nd: round(rng.uniform(a, b), nd)  # noqa: E731
+    v.update(equation=("X", "Y", "Z")[(k - 1) % 3], U0=u(60.0, 250.0, 1), alpha0_deg=u(2.0, 10.0, 2),
+             theta0_deg=u(2.0, 12.0, 2), phi0_deg=u(10.0, 45.0, 1) * rng.choice((-1, 1)),
+             psidot_deg_s=u(1.0, 4.0, 2))
+    return v
 
+
+_DRAW_HW = {"hw16-2": _draw_hw16_2, "hw16-9": _draw_hw16_9}
+
+_MOTION = ("u", "v", "w", "p", "q", "r")
 ANSWERS.update({
+    "hw16-2": {"rates0": _a((3,), 1e-4, 1e-9, "rad/s", mistakes=("degrees",)),
+               "c_motion": _a((6,), 1e-4, 1e-9, mistakes=("no_reference_rates",)),
+               "c_attitude": _a((2,), 1e-4, 1e-9, "m/s^2", mistakes=("wings_level",)),
+               "mc_products": _mc("a", "b", "c", "d")},
     "hw16-9": {"zeta_dr_open": _a(), "omega_n_dr_open": _a(unit="1/s"),
                "k_r": _a(rtol=1e-3, unit="s", mistakes=("sign",)),
                "lambda_dr_kr": _a(complex=True, rtol=1e-3, atol=1e-6, unit="1/s", mistakes=("open_loop", "conjugate")),
@@ -743,6 +759,10 @@ ANSWERS.update({
 })
 
 HINTS.update({
+    "no_reference_rates": "this is the linearization about a straight climb (P0 = Q0 = R0 = 0): in a turn the "
+                          "reference angular velocity multiplies the velocity perturbations (Q0 w, R0 v, ...).",
+    "wings_level": "these are the weight's terms at wings level (16.29); with the bank Phi0 of the turn use "
+                   "the general 16.28.",
     "sign": "the sign is wrong: with the loop delta_r = k_r r of the statement and N_dr < 0 (positive "
             "rudder yaws the nose left), the gain that opposes the yaw rate is positive.",
     "open_loop": "this is the open-loop root: close the loop (A + k_r b e_r^T) at your gain first.",
@@ -751,6 +771,12 @@ HINTS.update({
 })
 
 MC.update({
+    "mc_products": ("Linearizing m(W' + P V - Q U) about the turn keeps the term -Q0 u but drops q u. Why?",
+                    ("because q u is a product of two perturbations, of second order in their size, while "
+                     "-Q0 u is a reference value times one perturbation, of first order",
+                     "because q is zero in a steady turn, so every term that contains it vanishes identically",
+                     "because the product q u is absorbed into the aerodynamic force perturbation Delta Z_A",
+                     "because the linearization keeps only the terms that contain a reference value twice")),
     "mc_washout": ("Why do yaw dampers feed the yaw rate through a washout s/(s + 1/tau)?",
                    ("because the washout adds phase lead at the Dutch-roll frequency, so the same gain gives "
                     "more damping than the plain loop",
