@@ -573,3 +573,41 @@ def test_hw16_2_classic_mistakes_score_less():
     a = solve("hw16-2", sid)
     a["c_attitude"] = a["c_attitude"] * np.array([-1.0, 1.0])
     assert set(failing("hw16-2", a, sid)) == {"linear coefficients: c_attitude"}
+
+
+# --- hw16-3: the horizontal tail's share of Z_w and M_q (16.3) --------------------------------------
+
+def test_hw16_3_dimensional_factors_against_table_16_2():
+    """The reference's hand formulas for Z_w and M_q agree with the library's Table 16.2
+    (smallpert.derivatives, a separate implementation): adding the tail's C_L_alpha and C_M_q
+    to the condition moves Z_w and M_q by exactly the reference's contributions; and the
+    book-like tail (variant 0) gives most, not all, of the B747's C_M_q (the data's -20.7)."""
+    from smallpert.derivatives import longitudinal_derivatives
+
+    for k in (1, 2, 3, 4, 5, 17, 40):
+        v = homework.variant("hw16-3", index=k)
+        r = refs("hw16-3", k)
+        fc = homework.flight_condition(v)
+        base = longitudinal_derivatives(fc)
+        more = longitudinal_derivatives(fc.with_coefficients(
+            CL_alpha=fc.coefficient("CL_alpha") + r["CL_alpha_H"], CM_q=fc.coefficient("CM_q") + r["CM_q_H"]))
+        assert more.Zw - base.Zw == pytest.approx(r["Zw_H"], rel=1e-9)
+        assert more.Mq - base.Mq == pytest.approx(r["Mq_H"], rel=1e-9)
+        assert r["CM_alpha_H"] == pytest.approx(-v["arm_ratio"] * r["CL_alpha_H"], rel=1e-12)
+    r0 = refs("hw16-3", 0)
+    data = homework.flight_condition(homework.variant("hw16-3", index=0)).coefficient("CM_q")
+    assert 0.6 < r0["CM_q_H"] / data < 1.0
+
+
+def test_hw16_3_classic_mistakes_score_less():
+    sid = ids_for("hw16-3", (2,))[0]
+    a = solve("hw16-3", sid)
+    _, wrong = ref.reference("hw16-3", sid)
+    a["CL_alpha_H"], a["Zw_H"] = wrong["CL_alpha_H"]["no_downwash"], wrong["Zw_H"]["no_downwash"]
+    a["CM_q_H"] = wrong["CM_q_H"]["half"]
+    bad = failing("hw16-3", a, sid)
+    assert set(bad) == {"tail volume and static contributions: CL_alpha_H", "dimensional derivatives: Zw_H",
+                        "pitch-damping coefficient"}
+    assert "downwash" in bad["dimensional derivatives: Zw_H"] and "factor 2" in bad["pitch-damping coefficient"]
+    rows = score("hw16-3", sid, a)
+    assert sum(r["points"] for r in rows.values()) == sum(r["max_points"] for r in rows.values()) - 1 - 1.5 - 2

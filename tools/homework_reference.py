@@ -379,5 +379,22 @@ def _ref_hw16_2(v):
     return r, wrong
 
 
-_REFERENCES.update({"hw16-2": _ref_hw16_2, "hw16-9": _ref_hw16_9})
-MC_RIGHT.update({("hw16-2", "mc_products"): 0, ("hw16-9", "mc_washout"): 1})
+def _ref_hw16_3(v):
+    """Hand formulas of the tail's contributions (16.3: a tail of lift slope a_H at l_H behind
+    the centre of gravity, in the wing's downwash; Table 16.2's dimensional factors)."""
+    fc = flight_condition(v)
+    Sr, lr, a, de, eta = (v[k] for k in ("area_ratio", "arm_ratio", "a_H", "downwash", "eta"))
+    V_H = Sr * lr
+    CLa = eta * Sr * a * (1 - de)
+    CMa = -eta * V_H * a * (1 - de)
+    CMq = -2 * eta * V_H * lr * a
+    Zw = -fc.qbar * fc.S / (fc.m * fc.U0) * CLa
+    Mq = fc.rho * fc.U0 * fc.S * fc.cbar**2 / (4 * fc.Iyy) * CMq
+    r = dict(V_H=V_H, CL_alpha_H=CLa, CM_alpha_H=CMa, CM_q_H=CMq, Zw_H=Zw, Mq_H=Mq)
+    wrong = dict(CL_alpha_H={"no_downwash": CLa / (1 - de)}, CM_alpha_H={"no_downwash": CMa / (1 - de)},
+                 Zw_H={"no_downwash": Zw / (1 - de)}, CM_q_H={"half": CMq / 2}, Mq_H={"half": Mq / 2})
+    return r, wrong
+
+
+_REFERENCES.update({"hw16-2": _ref_hw16_2, "hw16-3": _ref_hw16_3, "hw16-9": _ref_hw16_9})
+MC_RIGHT.update({("hw16-2", "mc_products"): 0, ("hw16-3", "mc_tail_arm"): 0, ("hw16-9", "mc_washout"): 1})

@@ -699,10 +699,13 @@ def modes_of_matrix(A, U0: float, cbar: float) -> dict:
 # --- homework hw16-N (16.2-16.6 and 16.9): variants, answers, multiple choices ----------------
 # Kept in one block so that the ex16-N definitions above stay as they are.
 
-HW_EXERCISES = ("hw16-2", "hw16-9")
+HW_EXERCISES = ("hw16-2", "hw16-3", "hw16-9")
 EXERCISES = EXERCISES + HW_EXERCISES
 
 SOURCE.update({
+    # 16.3: the horizontal tail's share of Z_w and M_q, from its geometry (a B747-like tail)
+    "hw16-3": dict(aircraft="b747", condition="2", weight=1.0, speed=1.0, area_ratio=0.25, arm_ratio=3.0,
+                   a_H=4.5, downwash=0.4, eta=0.9),
     # 16.2: a steady climbing turn (the force equation X, Y or Z linearized about it)
     "hw16-2": dict(equation="Y", U0=100.0, alpha0_deg=5.0, theta0_deg=8.0, phi0_deg=30.0, psidot_deg_s=2.0),
     # 16.9.7: the chapter's yaw damper (condition 2, zeta 0.30, washout 6 s) is variant 0
@@ -740,10 +743,27 @@ def _draw_hw16_2(rng, k, v):
     return v
 
 
-_DRAW_HW = {"hw16-2": _draw_hw16_2, "hw16-9": _draw_hw16_9}
+def _draw_hw16_3(rng, k, v):
+    # a B747 condition at a weight and speed, and a tail: S_H/S, l_H/cbar, its lift slope (1/rad),
+    # the downwash gradient and the tail efficiency
+    v = _weight_and_speed(rng, v)
+    u = lambda a, b, nd: round(rng.uniform(a, b), nd)  # noqa: E731
+    v.update(condition=("2", "5", "7", "9", "10")[(k - 1) % 5], area_ratio=u(0.18, 0.32, 3),
+             arm_ratio=u(2.5, 4.0, 2), a_H=u(3.5, 5.0, 2), downwash=u(0.30, 0.50, 3), eta=u(0.85, 1.0, 3))
+    return v
+
+
+_DRAW_HW = {"hw16-2": _draw_hw16_2, "hw16-3": _draw_hw16_3, "hw16-9": _draw_hw16_9}
 
 _MOTION = ("u", "v", "w", "p", "q", "r")
 ANSWERS.update({
+    "hw16-3": {"V_H": _a(rtol=1e-4),
+               "CL_alpha_H": _a(rtol=1e-4, unit="1/rad", mistakes=("no_downwash",)),
+               "CM_alpha_H": _a(rtol=1e-4, unit="1/rad", mistakes=("no_downwash",)),
+               "CM_q_H": _a(rtol=1e-4, unit="1/rad", mistakes=("half",)),
+               "Zw_H": _a(rtol=1e-4, unit="1/s", mistakes=("no_downwash",)),
+               "Mq_H": _a(rtol=1e-4, unit="1/s", mistakes=("half",)),
+               "mc_tail_arm": _mc("a", "b", "c", "d")},
     "hw16-2": {"rates0": _a((3,), 1e-4, 1e-9, "rad/s", mistakes=("degrees",)),
                "c_motion": _a((6,), 1e-4, 1e-9, mistakes=("no_reference_rates",)),
                "c_attitude": _a((2,), 1e-4, 1e-9, "m/s^2", mistakes=("wings_level",)),
@@ -759,6 +779,10 @@ ANSWERS.update({
 })
 
 HINTS.update({
+    "no_downwash": "the downwash is missing: the tail's angle of attack grows by (1 - d epsilon/d alpha) "
+                   "times the wing's, not by the same amount.",
+    "half": "half the right value: in C_M_q the rate is made dimensionless with cbar/(2 U0), so the tail's "
+            "angle of attack q l_H / U0 brings a factor 2.",
     "no_reference_rates": "this is the linearization about a straight climb (P0 = Q0 = R0 = 0): in a turn the "
                           "reference angular velocity multiplies the velocity perturbations (Q0 w, R0 v, ...).",
     "wings_level": "these are the weight's terms at wings level (16.29); with the bank Phi0 of the turn use "
@@ -771,6 +795,16 @@ HINTS.update({
 })
 
 MC.update({
+    "mc_tail_arm": ("Why does the horizontal tail give most of an airliner's pitch damping M_q, although its "
+                    "area is a fraction of the wing's?",
+                    ("because its arm l_H enters twice: the pitch rate gives the tail an angle of attack "
+                     "q l_H / U0, and the extra lift acts on the same arm l_H",
+                     "because the tail's lift-curve slope is far larger than the wing's, so it lifts more "
+                     "for the same change of angle of attack",
+                     "because the elevator moves with the pitch rate and adds its own lift, which the wing "
+                     "cannot do since it has no elevator",
+                     "because the downwash of the wing doubles the tail's angle of attack while the aircraft "
+                     "is pitching, and only while pitching")),
     "mc_products": ("Linearizing m(W' + P V - Q U) about the turn keeps the term -Q0 u but drops q u. Why?",
                     ("because q u is a product of two perturbations, of second order in their size, while "
                      "-Q0 u is a reference value times one perturbation, of first order",
