@@ -611,3 +611,38 @@ def test_hw16_3_classic_mistakes_score_less():
     assert "downwash" in bad["dimensional derivatives: Zw_H"] and "factor 2" in bad["pitch-damping coefficient"]
     rows = score("hw16-3", sid, a)
     assert sum(r["points"] for r in rows.values()) == sum(r["max_points"] for r in rows.values()) - 1 - 1.5 - 2
+
+
+# --- hw16-6: the modes of a two-state system (16.6) -------------------------------------------------
+
+def test_hw16_6_reference_against_numpy_and_an_integrator():
+    """The closed forms against numpy's eigenvalues and a Runge-Kutta integration
+    (scipy solve_ivp, independent of expm); the variants mix stable and unstable pairs."""
+    from scipy.integrate import solve_ivp
+
+    signs = set()
+    for k in range(1, N_VARIANTS + 1):
+        v = homework.variant("hw16-6", index=k)
+        r = refs("hw16-6", k)
+        A = np.array(v["A"])
+        w = np.linalg.eigvals(A)
+        assert np.min(np.abs(w - r["lambda_up"])) < 1e-12 and r["lambda_up"].imag > 0
+        assert np.allclose(np.poly(A)[1:], r["char_poly"], rtol=1e-12)
+        sol = solve_ivp(lambda t, x: A @ x, (0, v["t1"]), v["x0"], rtol=1e-11, atol=1e-14)
+        assert np.allclose(sol.y[:, -1], r["x_t1"], rtol=1e-7, atol=1e-12), k
+        sigma = r["lambda_up"].real
+        assert math.exp(abs(sigma) * r["t_amp"]) == pytest.approx(2.0, rel=1e-12)
+        signs.add(r["zeta"] > 0)
+    assert signs == {True, False}
+
+
+def test_hw16_6_classic_mistakes_score_less():
+    sid = next(s for s in (f"s{j:05d}" for j in range(500)) if refs("hw16-6", variant_index("hw16-6", s))["zeta"] < 0)
+    a = solve("hw16-6", sid)
+    a["zeta"] = abs(a["zeta"])
+    a["t_amp"] = a["t_amp"] / math.log(2)
+    a["char_poly"] = a["char_poly"] * np.array([-1.0, 1.0])
+    bad = failing("hw16-6", a, sid)
+    assert set(bad) == {"mode characteristics: zeta", "mode characteristics: t_amp",
+                        "characteristic polynomial and eigenvalue: char_poly"}
+    assert "sign is lost" in bad["mode characteristics: zeta"] and "ln 2" in bad["mode characteristics: t_amp"]

@@ -396,5 +396,23 @@ def _ref_hw16_3(v):
     return r, wrong
 
 
-_REFERENCES.update({"hw16-2": _ref_hw16_2, "hw16-3": _ref_hw16_3, "hw16-9": _ref_hw16_9})
-MC_RIGHT.update({("hw16-2", "mc_products"): 0, ("hw16-3", "mc_tail_arm"): 0, ("hw16-9", "mc_washout"): 1})
+def _ref_hw16_6(v):
+    """Closed forms for a 2x2 pair (16.116-16.121): lambda = tr/2 + j sqrt(det - tr^2/4);
+    the free response by scipy's expm."""
+    from scipy.linalg import expm
+
+    A, x0 = np.array(v["A"], dtype=float), np.array(v["x0"], dtype=float)
+    tr, det = float(np.trace(A)), float(np.linalg.det(A))
+    lam = complex(tr / 2, math.sqrt(det - tr**2 / 4))
+    wn = abs(lam)
+    r = dict(char_poly=np.array([-tr, det]), lambda_up=lam, zeta=-lam.real / wn, omega_n=wn,
+             T=2 * math.pi / lam.imag, t_amp=math.log(2) / abs(lam.real), x_t1=expm(A * v["t1"]) @ x0)
+    wrong = dict(char_poly={"trace_sign": np.array([tr, det])}, lambda_up={"conjugate": lam.conjugate()},
+                 zeta={"sign_lost": lam.real / wn}, t_amp={"no_log2": 1 / abs(lam.real)},
+                 x_t1={"transpose": expm(A.T * v["t1"]) @ x0})
+    return r, wrong
+
+
+_REFERENCES.update({"hw16-2": _ref_hw16_2, "hw16-3": _ref_hw16_3, "hw16-6": _ref_hw16_6, "hw16-9": _ref_hw16_9})
+MC_RIGHT.update({("hw16-2", "mc_products"): 0, ("hw16-3", "mc_tail_arm"): 0, ("hw16-6", "mc_routh"): 0,
+                 ("hw16-9", "mc_washout"): 1})

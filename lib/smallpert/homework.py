@@ -699,10 +699,12 @@ def modes_of_matrix(A, U0: float, cbar: float) -> dict:
 # --- homework hw16-N (16.2-16.6 and 16.9): variants, answers, multiple choices ----------------
 # Kept in one block so that the ex16-N definitions above stay as they are.
 
-HW_EXERCISES = ("hw16-2", "hw16-3", "hw16-9")
+HW_EXERCISES = ("hw16-2", "hw16-3", "hw16-6", "hw16-9")
 EXERCISES = EXERCISES + HW_EXERCISES
 
 SOURCE.update({
+    # 16.6: a 2x2 system x' = A x (the short period's form), its modes and one free response
+    "hw16-6": dict(A=((-0.6, 1.0), (-1.5, -0.8)), x0=(0.1, 0.0), t1=2.0),
     # 16.3: the horizontal tail's share of Z_w and M_q, from its geometry (a B747-like tail)
     "hw16-3": dict(aircraft="b747", condition="2", weight=1.0, speed=1.0, area_ratio=0.25, arm_ratio=3.0,
                    a_H=4.5, downwash=0.4, eta=0.9),
@@ -753,10 +755,33 @@ def _draw_hw16_3(rng, k, v):
     return v
 
 
-_DRAW_HW = {"hw16-2": _draw_hw16_2, "hw16-3": _draw_hw16_3, "hw16-9": _draw_hw16_9}
+def _draw_hw16_6(rng, k, v):
+    # a 2x2 A with complex roots (drawn until the discriminant is negative), stable in 3 variants
+    # of 4 (every 4th has a positive trace), an initial state and a time
+    u = lambda a, b, nd=2: round(rng.uniform(a, b), nd) + 0.0  # noqa: E731 (+ 0.0: no "-0.0")
+    while True:
+        a11, a22 = u(-1.5, 0.2), u(-1.5, 0.2)
+        if k % 4 == 0:
+            a11, a22 = abs(a11) * 0.3 + 0.05, -abs(a22) * 0.2
+            a11, a22 = round(a11, 2) + 0.0, round(a22, 2) + 0.0
+        a12, a21 = u(0.5, 3.0), -u(0.5, 3.0)
+        tr = a11 + a22
+        if (a11 - a22) ** 2 + 4 * a12 * a21 < -0.05 and abs(tr) > 0.05:
+            break
+    v.update(A=((a11, a12), (a21, a22)), x0=(u(-0.2, 0.2, 3) or 0.05, u(-0.2, 0.2, 3) or 0.05), t1=u(0.5, 4.0, 2))
+    return v
+
+
+_DRAW_HW = {"hw16-2": _draw_hw16_2, "hw16-3": _draw_hw16_3, "hw16-6": _draw_hw16_6, "hw16-9": _draw_hw16_9}
 
 _MOTION = ("u", "v", "w", "p", "q", "r")
 ANSWERS.update({
+    "hw16-6": {"char_poly": _a((2,), 1e-6, 1e-9, mistakes=("trace_sign",)),
+               "lambda_up": _a(complex=True, rtol=1e-6, atol=1e-9, unit="1/s", mistakes=("conjugate",)),
+               "zeta": _a(rtol=1e-5, atol=1e-9, mistakes=("sign_lost",)), "omega_n": _a(rtol=1e-5, unit="1/s"),
+               "T": _a(rtol=1e-5, unit="s"), "t_amp": _a(rtol=1e-5, unit="s", mistakes=("no_log2",)),
+               "x_t1": _a((2,), 1e-5, 1e-9, mistakes=("transpose",)),
+               "mc_routh": _mc("a", "b", "c", "d")},
     "hw16-3": {"V_H": _a(rtol=1e-4),
                "CL_alpha_H": _a(rtol=1e-4, unit="1/rad", mistakes=("no_downwash",)),
                "CM_alpha_H": _a(rtol=1e-4, unit="1/rad", mistakes=("no_downwash",)),
@@ -779,6 +804,9 @@ ANSWERS.update({
 })
 
 HINTS.update({
+    "trace_sign": "the sign of the first coefficient: det(lambda I - A) = lambda^2 - (a11 + a22) lambda + det A.",
+    "no_log2": "the time to half (or double) the amplitude is ln 2 / |sigma|, not 1/|sigma|.",
+    "transpose": "this is e^(A^T t) x0: the rows and columns of A are swapped somewhere.",
     "no_downwash": "the downwash is missing: the tail's angle of attack grows by (1 - d epsilon/d alpha) "
                    "times the wing's, not by the same amount.",
     "half": "half the right value: in C_M_q the rate is made dimensionless with cbar/(2 U0), so the tail's "
@@ -795,6 +823,12 @@ HINTS.update({
 })
 
 MC.update({
+    "mc_routh": ("For a second-order characteristic equation lambda^2 + a1 lambda + a0 = 0 with real "
+                 "coefficients, when are both roots in the left half-plane?",
+                 ("exactly when a1 > 0 and a0 > 0: a1 is minus the sum of the roots, a0 their product",
+                  "exactly when a1^2 < 4 a0, so that the roots are complex",
+                  "exactly when a0 > 0, whatever the sign of a1",
+                  "exactly when a1 > 0, whatever the sign of a0")),
     "mc_tail_arm": ("Why does the horizontal tail give most of an airliner's pitch damping M_q, although its "
                     "area is a fraction of the wing's?",
                     ("because its arm l_H enters twice: the pitch rate gives the tail an angle of attack "
