@@ -646,3 +646,36 @@ def test_hw16_6_classic_mistakes_score_less():
     assert set(bad) == {"mode characteristics: zeta", "mode characteristics: t_amp",
                         "characteristic polynomial and eigenvalue: char_poly"}
     assert "sign is lost" in bad["mode characteristics: zeta"] and "ln 2" in bad["mode characteristics: t_amp"]
+
+
+# --- hw16-8: the spiral criterion (16.8.5) ----------------------------------------------------------
+
+def test_hw16_8_criterion_is_the_constant_term():
+    """E of 16.258 times g/U0 is det(A_LD), the constant term of the characteristic polynomial
+    (the independent fact behind the criterion); its sign is the sign of stability of the full
+    model's spiral root in every variant, and the variants have both."""
+    from smallpert.derivatives import lateral_derivatives
+    from smallpert.models import lateral_matrices
+
+    signs = set()
+    for k in range(1, N_VARIANTS + 1):
+        v = homework.variant("hw16-8", index=k)
+        r = refs("hw16-8", k)
+        fc = ref.hw16_8_condition(v)
+        A = lateral_matrices(lateral_derivatives(fc))[0]
+        assert np.linalg.det(A) == pytest.approx(fc.g / fc.U0 * r["E_spiral"], rel=1e-9), k
+        assert (r["E_spiral"] > 0) == (r["lambda_spiral"] < 0), k
+        assert r["lambda_spiral"] in np.linalg.eigvals(A).real
+        signs.add(r["E_spiral"] > 0)
+    assert signs == {True, False}
+
+
+def test_hw16_8_classic_mistakes_score_less():
+    sid = ids_for("hw16-8", (3,))[0]
+    a = solve("hw16-8", sid)
+    _, wrong = ref.reference("hw16-8", sid)
+    a["E_spiral"] = wrong["E_spiral"]["unprimed"]
+    a["lambda_spiral"] = wrong["lambda_spiral"]["other_mode"]
+    bad = failing("hw16-8", a, sid)
+    assert set(bad) == {"criterion and approximate root: E_spiral", "spiral root of A_LD"}
+    assert "primed" in bad["criterion and approximate root: E_spiral"] and "eigenvector" in bad["spiral root of A_LD"]

@@ -413,6 +413,35 @@ def _ref_hw16_6(v):
     return r, wrong
 
 
-_REFERENCES.update({"hw16-2": _ref_hw16_2, "hw16-3": _ref_hw16_3, "hw16-6": _ref_hw16_6, "hw16-9": _ref_hw16_9})
-MC_RIGHT.update({("hw16-2", "mc_products"): 0, ("hw16-3", "mc_tail_arm"): 0, ("hw16-6", "mc_routh"): 0,
+def hw16_8_condition(v):
+    fc = flight_condition(v)
+    return fc.with_coefficients(Cl_beta=fc.coefficient("Cl_beta") * v["cl_beta_factor"])
+
+
+def _ref_hw16_8(v):
+    """16.253-16.258 by hand from the primed derivatives, and the spiral root of A_LD picked
+    by its eigenvector (smallpert.modes)."""
+    from smallpert.derivatives import lateral_derivatives, primed_lateral_derivatives
+    from smallpert.models import lateral_matrices
+    from smallpert.modes import lateral_modes, modes_by_name
+
+    fc = hw16_8_condition(v)
+    d = lateral_derivatives(fc)
+    p = primed_lateral_derivatives(d)
+    A = lateral_matrices(d)[0]
+    ml = modes_by_name(lateral_modes(A))
+
+    def parts(q):
+        return q.Lbeta * q.Nr - q.Lr * q.Nbeta, q.Nr - q.Lr * q.Nbeta / q.Lbeta, q.Lr * q.Nbeta / q.Nr
+
+    E, lam, Lb0 = parts(p)
+    Eu, lamu, Lbu = parts(d)
+    r = dict(E_spiral=E, lambda_spiral_approx=lam, lambda_spiral=ml["spiral"].eigenvalue.real, Lbeta_neutral=Lb0)
+    wrong = dict(E_spiral={"unprimed": Eu}, lambda_spiral_approx={"unprimed": lamu}, Lbeta_neutral={"unprimed": Lbu},
+                 lambda_spiral={"other_mode": ml["roll"].eigenvalue.real})
+    return r, wrong
+
+
+_REFERENCES.update({"hw16-8": _ref_hw16_8, "hw16-2": _ref_hw16_2, "hw16-3": _ref_hw16_3, "hw16-6": _ref_hw16_6, "hw16-9": _ref_hw16_9})
+MC_RIGHT.update({("hw16-8", "mc_dihedral"): 0, ("hw16-2", "mc_products"): 0, ("hw16-3", "mc_tail_arm"): 0, ("hw16-6", "mc_routh"): 0,
                  ("hw16-9", "mc_washout"): 1})

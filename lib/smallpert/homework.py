@@ -699,10 +699,12 @@ def modes_of_matrix(A, U0: float, cbar: float) -> dict:
 # --- homework hw16-N (16.2-16.6 and 16.9): variants, answers, multiple choices ----------------
 # Kept in one block so that the ex16-N definitions above stay as they are.
 
-HW_EXERCISES = ("hw16-2", "hw16-3", "hw16-6", "hw16-9")
+HW_EXERCISES = ("hw16-2", "hw16-3", "hw16-6", "hw16-8", "hw16-9")
 EXERCISES = EXERCISES + HW_EXERCISES
 
 SOURCE.update({
+    # 16.8.5: the spiral criterion 16.258, with the dihedral effect C_l_beta scaled
+    "hw16-8": dict(aircraft="b747", condition="2", weight=1.0, speed=1.0, cl_beta_factor=1.0),
     # 16.6: a 2x2 system x' = A x (the short period's form), its modes and one free response
     "hw16-6": dict(A=((-0.6, 1.0), (-1.5, -0.8)), x0=(0.1, 0.0), t1=2.0),
     # 16.3: the horizontal tail's share of Z_w and M_q, from its geometry (a B747-like tail)
@@ -772,10 +774,25 @@ def _draw_hw16_6(rng, k, v):
     return v
 
 
-_DRAW_HW = {"hw16-2": _draw_hw16_2, "hw16-3": _draw_hw16_3, "hw16-6": _draw_hw16_6, "hw16-9": _draw_hw16_9}
+def _draw_hw16_8(rng, k, v):
+    # a B747 condition at a weight and speed, its dihedral effect C_l_beta times 0.3-1.5 (never
+    # within 5 % of the data's): weak dihedral makes the spiral unstable
+    v = _weight_and_speed(rng, v)
+    f = round(rng.uniform(0.3, 1.5), 3)
+    v.update(condition=("2", "5", "7", "9", "10")[(k - 1) % 5],
+             cl_beta_factor=f if abs(f - 1.0) >= 0.05 else round(f + (0.1 if f >= 1.0 else -0.1), 3))
+    return v
+
+
+_DRAW_HW = {"hw16-8": _draw_hw16_8, "hw16-2": _draw_hw16_2, "hw16-3": _draw_hw16_3, "hw16-6": _draw_hw16_6, "hw16-9": _draw_hw16_9}
 
 _MOTION = ("u", "v", "w", "p", "q", "r")
 ANSWERS.update({
+    "hw16-8": {"E_spiral": _a(rtol=1e-4, atol=1e-9, unit="1/s^3", mistakes=("unprimed",)),
+               "lambda_spiral_approx": _a(rtol=1e-4, atol=1e-9, unit="1/s", mistakes=("unprimed",)),
+               "lambda_spiral": _a(rtol=1e-4, atol=1e-9, unit="1/s", mistakes=("other_mode",)),
+               "Lbeta_neutral": _a(rtol=1e-4, atol=1e-9, unit="1/s^2", mistakes=("unprimed",)),
+               "mc_dihedral": _mc("a", "b", "c", "d")},
     "hw16-6": {"char_poly": _a((2,), 1e-6, 1e-9, mistakes=("trace_sign",)),
                "lambda_up": _a(complex=True, rtol=1e-6, atol=1e-9, unit="1/s", mistakes=("conjugate",)),
                "zeta": _a(rtol=1e-5, atol=1e-9, mistakes=("sign_lost",)), "omega_n": _a(rtol=1e-5, unit="1/s"),
@@ -804,6 +821,8 @@ ANSWERS.update({
 })
 
 HINTS.update({
+    "unprimed": "this uses the unprimed derivatives L_beta, N_r, ...; 16.253-16.258 use the primed ones "
+                "(16.236), which fold in the product of inertia.",
     "trace_sign": "the sign of the first coefficient: det(lambda I - A) = lambda^2 - (a11 + a22) lambda + det A.",
     "no_log2": "the time to half (or double) the amplitude is ln 2 / |sigma|, not 1/|sigma|.",
     "transpose": "this is e^(A^T t) x0: the rows and columns of A are swapped somewhere.",
@@ -823,6 +842,16 @@ HINTS.update({
 })
 
 MC.update({
+    "mc_dihedral": ("Reducing the dihedral effect (L'_beta less negative), the other derivatives fixed: what "
+                    "happens to the spiral mode, and why?",
+                    ("it becomes less stable: in the turn the spiral starts, the sideslip towards the low wing "
+                     "rolls the wings level through L'_beta, and less of it levels them less",
+                     "it becomes more stable: less dihedral means less rolling moment to bank the aircraft "
+                     "further into the turn the spiral starts",
+                     "nothing changes: the spiral root depends only on the yaw damping N'_r and on the "
+                     "weathercock stability N'_beta",
+                     "it turns into an oscillation: with less dihedral the spiral and the roll subsidence "
+                     "merge into the Dutch roll")),
     "mc_routh": ("For a second-order characteristic equation lambda^2 + a1 lambda + a0 = 0 with real "
                  "coefficients, when are both roots in the left half-plane?",
                  ("exactly when a1 > 0 and a0 > 0: a1 is minus the sum of the roots, a0 their product",
