@@ -157,7 +157,8 @@ def test_every_answer_depends_on_the_variant(ex):
 def test_variants_span_conditions():
     conds = {homework.variant("ex16-1", index=k)["condition"] for k in range(1, N_VARIANTS + 1)}
     assert conds == {"2", "5", "9", "10"}
-    weights = [homework.variant(ex, index=k)["weight"] for ex in EXERCISES for k in range(1, N_VARIANTS + 1)]
+    weights = [homework.variant(ex, index=k)["weight"] for ex in EXERCISES for k in range(1, N_VARIANTS + 1)
+               if "weight" in homework.SOURCE[ex]]  # hw16-2 has no aircraft
     assert min(abs(w - 1.0) for w in weights) >= 0.02  # never the book's own numbers
 
 
@@ -461,3 +462,218 @@ def test_doublet_law_sampled_inside_each_pulse():
             assert np.any((t > start + 0.01) & (t < start + v["duration"])), (k, start)
     with pytest.raises(CheckFailure):
         Checker("ex16-3", SID)("delta_e", np.zeros(len(homework.T_DOUBLET)))
+
+
+# --- hw16-9: the yaw damper (16.9.7) ---------------------------------------------------------------
+
+def test_hw16_9_closed_loop_independently():
+    """The reference gains checked with python-control, not with smallpert.linear.control_design: the
+    rudder loop closed by control.feedback on the lateral model (washout as a transfer
+    function) has the reference Dutch roll among its poles, at the target damping."""
+    import control
+
+    from smallpert.linear.analysis import lateral_analysis
+
+    for k in (1, 2, 3, 4, 5, 16, 36):
+        v = homework.variant("hw16-9", index=k)
+        r = refs("hw16-9", k)
+        _, A, B, _ = lateral_analysis(homework.flight_condition(v))
+        G = control.ss(A, B[:, [1]], np.eye(4)[[0]], 0)  # delta_r -> r
+        for gain, lam, H in ((r["k_r"], r["lambda_dr_kr"], control.tf([1], [1])),
+                             (r["k_r_wo"], r["lambda_dr_wo"], control.tf([1, 0], [1, 1 / v["tau"]]))):
+            # delta_r = +k r: positive feedback in control's sign convention
+            poles = control.poles(control.feedback(G, gain * H, sign=+1))
+            assert np.min(np.abs(poles - lam)) < 1e-6 * abs(lam), (k, poles, lam)
+            assert -lam.real / abs(lam) == pytest.approx(v["zeta_target"], abs=1e-9)
+        assert r["k_r"] > 0 and r["k_r_wo"] > 0
+        # the smallest gain: no lower gain on a fine grid reaches the target
+        for gain, H in ((r["k_r"], control.tf([1], [1])), (r["k_r_wo"], control.tf([1, 0], [1, 1 / v["tau"]]))):
+            for g in np.linspace(0.0, gain, 25)[:-1]:
+                p = control.poles(control.feedback(G, g * H, sign=+1))
+                osc = p[p.imag > 1e-9]
+                assert np.all(-osc.real / np.abs(osc) < v["zeta_target"] + 1e-9) or len(osc) > 1, (k, g)
+
+
+def test_hw16_9_targets_within_reach():
+    """Every variant's target lies between the open-loop damping and what both dampers reach."""
+    for k in range(1, N_VARIANTS + 1):
+        v = homework.variant("hw16-9", index=k)
+        r = refs("hw16-9", k)
+        assert r["zeta_dr_open"] < v["zeta_target"], k
+        assert 4.0 <= v["tau"] <= 8.0 and 0.1 < r["k_r"] < 4.0 and 0.1 < r["k_r_wo"] < 4.0, k
+
+
+def test_hw16_9_classic_mistakes_score_less():
+    sid = ids_for("hw16-9", (1,))[0]
+    full = sum(r["max_points"] for r in score("hw16-9", sid, solve("hw16-9", sid)).values())
+    a = solve("hw16-9", sid)
+    _, wrong = ref.reference("hw16-9", sid)
+    a["k_r_wo"] = a["k_r"]  # the washout forgotten
+    a["lambda_dr_wo"] = a["lambda_dr_kr"]
+    bad = failing("hw16-9", a, sid)
+    assert set(bad) == {"yaw damper with washout: k_r_wo", "yaw damper with washout: lambda_dr_wo"}
+    assert all("plain yaw damper" in m for m in bad.values())
+    a = solve("hw16-9", sid)
+    a["k_r"] = -a["k_r"]
+    a["lambda_dr_kr"] = wrong["lambda_dr_kr"]["open_loop"]
+    bad = failing("hw16-9", a, sid)
+    assert "sign is wrong" in bad["yaw damper: k_r"] and "open-loop root" in bad["yaw damper: lambda_dr_kr"]
+    rows = score("hw16-9", sid, a)
+    assert sum(r["points"] for r in rows.values()) == full - 2  # partial credit: the spiral root still counts
+
+
+# --- hw16-2: linearizing a force equation about a steady climbing turn (16.2) ----------------------
+
+def test_hw16_2_reference_against_the_library_derivation():
+    """The reference's own sympy Taylor expansion agrees with smallpert.symbolic's 16.21 + 16.28
+    (a separate derivation) at every variant's reference, and its body rates satisfy the
+    gimbal equations 16.10c with Phi_dot = Theta_dot = 0."""
+    import sympy as sp
+
+    from smallpert.symbolic import linearize as lz
+
+    lin, dG = lz.linear_translational(), lz.gravity_perturbation()
+    by_name = {str(k): x for k, x in lz.PERT.items()}
+    pert = [by_name[n] for n in ("U", "V", "W", "P", "Q", "R", "Theta", "Phi")]
+    syms = {str(s): s for e in [*lin, *dG] for s in e.free_symbols}
+    grads = []  # per equation: d(acceleration)/d(perturbation), 16.21 with Delta F_G from 16.28
+    for i in range(3):
+        acc = sp.solve(lin[i].subs(syms[f"\\Delta {'XYZ'[i]}_G"], dG[i]), syms[f"\\dot{{{'uvw'[i]}}}"])[0]
+        grads.append([sp.diff(acc, x) for x in pert])
+    for k in range(1, N_VARIANTS + 1):
+        v = homework.variant("hw16-2", index=k)
+        r = refs("hw16-2", k)
+        i = "XYZ".index(v["equation"])
+        P0, Q0, R0 = r["rates0"]
+        th, ph, om = (math.radians(v[n]) for n in ("theta0_deg", "phi0_deg", "psidot_deg_s"))
+        # 16.10c: P = Phi_dot - Psi_dot sin Theta, Q = Psi_dot sin Phi cos Theta (Theta_dot = 0), ...
+        assert np.allclose([P0, Q0, R0], [-om * math.sin(th), om * math.sin(ph) * math.cos(th),
+                                          om * math.cos(ph) * math.cos(th)], rtol=1e-12)
+        at = {lz.U0: v["U0"], lz.V0: 0, lz.W0: v["U0"] * math.tan(math.radians(v["alpha0_deg"])), lz.P0: P0,
+              lz.Q0: Q0, lz.R0: R0, lz.Theta0: th, lz.Phi0: ph, syms["g"]: 9.80665}
+        c = [float(d.subs(at)) for d in grads[i]]
+        assert np.allclose(c[:6], r["c_motion"], rtol=1e-10, atol=1e-12), (k, c, r["c_motion"])
+        assert np.allclose(c[6:], r["c_attitude"], rtol=1e-10, atol=1e-12), (k, c, r["c_attitude"])
+
+
+def test_hw16_2_classic_mistakes_score_less():
+    sid = next(s for s in (f"s{j:05d}" for j in range(500)) if homework.variant("hw16-2", s)["equation"] == "Z")
+    a = solve("hw16-2", sid)
+    _, wrong = ref.reference("hw16-2", sid)
+    a["c_motion"] = wrong["c_motion"]["no_reference_rates"]
+    a["c_attitude"] = wrong["c_attitude"]["wings_level"]
+    a["rates0"] = wrong["rates0"]["degrees"]
+    bad = failing("hw16-2", a, sid)
+    assert set(bad) == {"reference body rates", "linear coefficients: c_motion", "linear coefficients: c_attitude"}
+    assert "straight climb" in bad["linear coefficients: c_motion"]
+    assert "wings level" in bad["linear coefficients: c_attitude"] and "180/pi" in bad["reference body rates"]
+    # the sign of the weight's theta term flipped: c_attitude fails, c_motion still scores
+    a = solve("hw16-2", sid)
+    a["c_attitude"] = a["c_attitude"] * np.array([-1.0, 1.0])
+    assert set(failing("hw16-2", a, sid)) == {"linear coefficients: c_attitude"}
+
+
+# --- hw16-3: the horizontal tail's share of Z_w and M_q (16.3) --------------------------------------
+
+def test_hw16_3_dimensional_factors_against_table_16_2():
+    """The reference's hand formulas for Z_w and M_q agree with the library's Table 16.2
+    (smallpert.linear.derivatives, a separate implementation): adding the tail's C_L_alpha and C_M_q
+    to the condition moves Z_w and M_q by exactly the reference's contributions; and the
+    book-like tail (variant 0) gives most, not all, of the B747's C_M_q (the data's -20.7)."""
+    from smallpert.linear.derivatives import longitudinal_derivatives
+
+    for k in (1, 2, 3, 4, 5, 17, 40):
+        v = homework.variant("hw16-3", index=k)
+        r = refs("hw16-3", k)
+        fc = homework.flight_condition(v)
+        base = longitudinal_derivatives(fc)
+        more = longitudinal_derivatives(fc.with_coefficients(
+            CL_alpha=fc.coefficient("CL_alpha") + r["CL_alpha_H"], CM_q=fc.coefficient("CM_q") + r["CM_q_H"]))
+        assert more.Zw - base.Zw == pytest.approx(r["Zw_H"], rel=1e-9)
+        assert more.Mq - base.Mq == pytest.approx(r["Mq_H"], rel=1e-9)
+        assert r["CM_alpha_H"] == pytest.approx(-v["arm_ratio"] * r["CL_alpha_H"], rel=1e-12)
+    r0 = refs("hw16-3", 0)
+    data = homework.flight_condition(homework.variant("hw16-3", index=0)).coefficient("CM_q")
+    assert 0.6 < r0["CM_q_H"] / data < 1.0
+
+
+def test_hw16_3_classic_mistakes_score_less():
+    sid = ids_for("hw16-3", (2,))[0]
+    a = solve("hw16-3", sid)
+    _, wrong = ref.reference("hw16-3", sid)
+    a["CL_alpha_H"], a["Zw_H"] = wrong["CL_alpha_H"]["no_downwash"], wrong["Zw_H"]["no_downwash"]
+    a["CM_q_H"] = wrong["CM_q_H"]["half"]
+    bad = failing("hw16-3", a, sid)
+    assert set(bad) == {"tail volume and static contributions: CL_alpha_H", "dimensional derivatives: Zw_H",
+                        "pitch-damping coefficient"}
+    assert "downwash" in bad["dimensional derivatives: Zw_H"] and "factor 2" in bad["pitch-damping coefficient"]
+    rows = score("hw16-3", sid, a)
+    assert sum(r["points"] for r in rows.values()) == sum(r["max_points"] for r in rows.values()) - 1 - 1.5 - 2
+
+
+# --- hw16-6: the modes of a two-state system (16.6) -------------------------------------------------
+
+def test_hw16_6_reference_against_numpy_and_an_integrator():
+    """The closed forms against numpy's eigenvalues and a Runge-Kutta integration
+    (scipy solve_ivp, independent of expm); the variants mix stable and unstable pairs."""
+    from scipy.integrate import solve_ivp
+
+    signs = set()
+    for k in range(1, N_VARIANTS + 1):
+        v = homework.variant("hw16-6", index=k)
+        r = refs("hw16-6", k)
+        A = np.array(v["A"])
+        w = np.linalg.eigvals(A)
+        assert np.min(np.abs(w - r["lambda_up"])) < 1e-12 and r["lambda_up"].imag > 0
+        assert np.allclose(np.poly(A)[1:], r["char_poly"], rtol=1e-12)
+        sol = solve_ivp(lambda t, x: A @ x, (0, v["t1"]), v["x0"], rtol=1e-11, atol=1e-14)
+        assert np.allclose(sol.y[:, -1], r["x_t1"], rtol=1e-7, atol=1e-12), k
+        sigma = r["lambda_up"].real
+        assert math.exp(abs(sigma) * r["t_amp"]) == pytest.approx(2.0, rel=1e-12)
+        signs.add(r["zeta"] > 0)
+    assert signs == {True, False}
+
+
+def test_hw16_6_classic_mistakes_score_less():
+    sid = next(s for s in (f"s{j:05d}" for j in range(500)) if refs("hw16-6", variant_index("hw16-6", s))["zeta"] < 0)
+    a = solve("hw16-6", sid)
+    a["zeta"] = abs(a["zeta"])
+    a["t_amp"] = a["t_amp"] / math.log(2)
+    a["char_poly"] = a["char_poly"] * np.array([-1.0, 1.0])
+    bad = failing("hw16-6", a, sid)
+    assert set(bad) == {"mode characteristics: zeta", "mode characteristics: t_amp",
+                        "characteristic polynomial and eigenvalue: char_poly"}
+    assert "sign is lost" in bad["mode characteristics: zeta"] and "ln 2" in bad["mode characteristics: t_amp"]
+
+
+# --- hw16-8: the spiral criterion (16.8.5) ----------------------------------------------------------
+
+def test_hw16_8_criterion_is_the_constant_term():
+    """E of 16.258 times g/U0 is det(A_LD), the constant term of the characteristic polynomial
+    (the independent fact behind the criterion); its sign is the sign of stability of the full
+    model's spiral root in every variant, and the variants have both."""
+    from smallpert.linear.derivatives import lateral_derivatives
+    from smallpert.linear.models import lateral_matrices
+
+    signs = set()
+    for k in range(1, N_VARIANTS + 1):
+        v = homework.variant("hw16-8", index=k)
+        r = refs("hw16-8", k)
+        fc = ref.hw16_8_condition(v)
+        A = lateral_matrices(lateral_derivatives(fc))[0]
+        assert np.linalg.det(A) == pytest.approx(fc.g / fc.U0 * r["E_spiral"], rel=1e-9), k
+        assert (r["E_spiral"] > 0) == (r["lambda_spiral"] < 0), k
+        assert r["lambda_spiral"] in np.linalg.eigvals(A).real
+        signs.add(r["E_spiral"] > 0)
+    assert signs == {True, False}
+
+
+def test_hw16_8_classic_mistakes_score_less():
+    sid = ids_for("hw16-8", (3,))[0]
+    a = solve("hw16-8", sid)
+    _, wrong = ref.reference("hw16-8", sid)
+    a["E_spiral"] = wrong["E_spiral"]["unprimed"]
+    a["lambda_spiral"] = wrong["lambda_spiral"]["other_mode"]
+    bad = failing("hw16-8", a, sid)
+    assert set(bad) == {"criterion and approximate root: E_spiral", "spiral root of A_LD"}
+    assert "primed" in bad["criterion and approximate root: E_spiral"] and "eigenvector" in bad["spiral root of A_LD"]

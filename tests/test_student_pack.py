@@ -49,13 +49,13 @@ def solution_lines() -> set[str]:
     """Lines of the masters' solution blocks that neither the release, the book's chapters nor
     the library also have (those teach the method; what is left is the exercises' own solution)."""
     release = "".join((ROOT / "book" / "homework" / "student" / f"{p.stem}.ipynb").read_text()
-                      for p in (ROOT / "chapters" / "homework").glob("ex16-*.md"))
+                      for p in (ROOT / "chapters" / "homework").glob("*16-*.md"))
     release += "".join(p.read_text() for p in (ROOT / "chapters").glob("*.md"))
     # and the library the book documents (a model it builds is no solution); its homework module is
     release += "".join(p.read_text() for p in (ROOT / "lib" / "smallpert").rglob("*.py")
                        if not p.name.startswith("homework"))
     out = set()
-    for p in (ROOT / "chapters" / "homework").glob("ex16-*.md"):
+    for p in (ROOT / "chapters" / "homework").glob("*16-*.md"):
         for block in re.findall(r"### BEGIN SOLUTION\n(.*?)### END SOLUTION", p.read_text(), re.S):
             for line in block.splitlines():
                 line = line.strip()

@@ -166,8 +166,8 @@ def main(argv=None) -> int:
     ap.add_argument("exercises", nargs="*")
     ap.add_argument("--out", type=Path, default=OUT)
     args = ap.parse_args(argv)
-    known = sorted((p.stem for p in (ROOT / "book" / "homework" / "autograder").glob("ex16-*.json")),
-                   key=lambda e: int(e.split("-")[1]))
+    known = sorted((p.stem for p in (ROOT / "book" / "homework" / "autograder").glob("*16-*.json")),
+                   key=lambda e: (e[:2], int(e.split("-")[1])))
     exercises = args.exercises or known
     unknown = sorted(set(exercises) - set(known))
     if unknown:

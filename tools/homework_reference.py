@@ -287,3 +287,161 @@ def right_letter(exercise: str, k: int, name: str) -> str:
     """The letter under which variant k's notebook shows the right option."""
     order = hw.option_order(exercise, k, name)
     return "abcd"[order.index(MC_RIGHT[exercise, name])]
+
+
+# --- hw16-N (16.2-16.6 and 16.9) --------------------------------------------------------------
+
+def _first_gain(zeta_of_gain, target, k_max=4.0, step=0.05):
+    """The smallest gain in [0, k_max] where zeta reaches the target: a scan brackets the
+    first crossing, brentq (smallpert.linear.control_design.gain_for_damping) refines it."""
+    from smallpert.linear import control_design as cd
+
+    ks = np.arange(0.0, k_max + step / 2, step)
+    for i, k in enumerate(ks):
+        if zeta_of_gain(k) >= target:
+            break
+    else:
+        raise RuntimeError(f"zeta {target} not reached between gains 0 and {k_max}")
+    if i == 0:
+        raise RuntimeError(f"the open loop already has zeta >= {target}")
+    return cd.gain_for_damping(zeta_of_gain, target, ks[i - 1], ks[i]).gain
+
+
+def _dutch_roll_root(A_cl):
+    """The closed-loop Dutch roll (upper half-plane): of the oscillatory pairs, the one whose
+    eigenvector has the largest sideslip share; the sideslip must single it out."""
+    from smallpert.linear import control_design as cd
+
+    w, V = np.linalg.eig(A_cl)
+    pairs = [i for i in range(len(w)) if w[i].imag > 1e-9]
+    shares = sorted(((cd.dutch_roll_share(np.abs(V[:4, i])), i) for i in pairs), reverse=True)
+    if len(shares) > 1 and shares[1][0] > 0.5 * shares[0][0]:
+        raise RuntimeError(f"two pairs with sideslip: {w[[i for _, i in shares]]}")
+    return complex(w[shares[0][1]])
+
+
+def _ref_hw16_9(v):
+    from smallpert.linear import control_design as cd
+    from smallpert.linear.analysis import lateral_analysis
+    from smallpert.linear.modes import modes_by_name
+
+    fc = flight_condition(v)
+    d, A, B, modes = lateral_analysis(fc)
+    ml = modes_by_name(modes)
+    R, DR = 0, 1  # state r, input delta_r (16.244)
+    dr = ml["dutch_roll"]
+    plain = lambda k: cd.single_loop(A, B, DR, R, k)  # noqa: E731
+    wo = lambda k: cd.washout_loop(A, B, DR, R, k, v["tau"])  # noqa: E731
+    k_r = _first_gain(lambda k: cd.pair_damping(_dutch_roll_root(plain(k)))[0], v["zeta_target"])
+    k_wo = _first_gain(lambda k: cd.pair_damping(_dutch_roll_root(wo(k)))[0], v["zeta_target"])
+    lam_kr, lam_wo = _dutch_roll_root(plain(k_r)), _dutch_roll_root(wo(k_wo))
+    real = sorted((z.real for z in np.linalg.eigvals(plain(k_r)) if abs(z.imag) < 1e-9), key=abs)
+    lam_open = complex(dr.eigenvalue.real, abs(dr.eigenvalue.imag))
+    r = dict(zeta_dr_open=dr.zeta, omega_n_dr_open=dr.omega_n, k_r=k_r, lambda_dr_kr=lam_kr,
+             lambda_spiral_kr=real[0], k_r_wo=k_wo, lambda_dr_wo=lam_wo)
+    wrong = dict(k_r={"sign": -k_r}, k_r_wo={"no_washout": k_r, "sign": -k_wo},
+                 lambda_dr_kr={"open_loop": lam_open, "conjugate": lam_kr.conjugate()},
+                 lambda_spiral_kr={"open_loop": ml["spiral"].eigenvalue.real},
+                 lambda_dr_wo={"no_washout": lam_kr, "open_loop": lam_open, "conjugate": lam_wo.conjugate()})
+    return r, wrong
+
+
+def hw16_2_reference_rates(v):
+    """(P0, Q0, R0) of the steady turn: the gimbal equations with Phi_dot = Theta_dot = 0 and
+    Psi_dot = the turn rate: P0 = -Psi_dot sin Theta0, Q0 = Psi_dot sin Phi0 cos Theta0,
+    R0 = Psi_dot cos Phi0 cos Theta0."""
+    th, ph, om = (math.radians(v[k]) for k in ("theta0_deg", "phi0_deg", "psidot_deg_s"))
+    return np.array([-om * math.sin(th), om * math.sin(ph) * math.cos(th), om * math.cos(ph) * math.cos(th)])
+
+
+def _ref_hw16_2(v):
+    """An independent first-order Taylor expansion (sympy Jacobian) of the body-axis force
+    equation, written out here from Newton's law in rotating axes and the weight's body
+    components, about the variant's steady turn (V0 = 0, W0 = U0 tan alpha0)."""
+    import sympy as sp
+
+    U, V, W, P, Q, R, Th, Ph, g = sp.symbols("U V W P Q R Theta Phi g")
+    # (U', V', W') = F/m - Omega x V, the weight (-sin Th, cos Th sin Ph, cos Th cos Ph) g
+    acc = {"X": -(Q * W - R * V) - g * sp.sin(Th), "Y": -(R * U - P * W) + g * sp.cos(Th) * sp.sin(Ph),
+           "Z": -(P * V - Q * U) + g * sp.cos(Th) * sp.cos(Ph)}[v["equation"]]
+    P0, Q0, R0 = hw16_2_reference_rates(v)
+    ref = {U: v["U0"], V: 0.0, W: v["U0"] * math.tan(math.radians(v["alpha0_deg"])), P: P0, Q: Q0, R: R0,
+           Th: math.radians(v["theta0_deg"]), Ph: math.radians(v["phi0_deg"]), g: 9.80665}
+    grad = lambda f, xs: np.array([float(sp.diff(f, x).subs(ref)) for x in xs])  # noqa: E731
+    c_motion, c_att = grad(acc, (U, V, W, P, Q, R)), grad(acc, (Th, Ph))
+    at_straight = {**ref, P: 0.0, Q: 0.0, R: 0.0}
+    r = dict(rates0=np.array([P0, Q0, R0]), c_motion=c_motion, c_attitude=c_att)
+    wrong = dict(rates0={"degrees": np.degrees([P0, Q0, R0])},
+                 c_motion={"no_reference_rates": np.array([float(sp.diff(acc, x).subs(at_straight))
+                                                           for x in (U, V, W, P, Q, R)])},
+                 c_attitude={"wings_level": np.array([float(sp.diff(acc, x).subs({**ref, Ph: 0.0}))
+                                                      for x in (Th, Ph)])})
+    return r, wrong
+
+
+def _ref_hw16_3(v):
+    """Hand formulas of the tail's contributions (16.3: a tail of lift slope a_H at l_H behind
+    the centre of gravity, in the wing's downwash; Table 16.2's dimensional factors)."""
+    fc = flight_condition(v)
+    Sr, lr, a, de, eta = (v[k] for k in ("area_ratio", "arm_ratio", "a_H", "downwash", "eta"))
+    V_H = Sr * lr
+    CLa = eta * Sr * a * (1 - de)
+    CMa = -eta * V_H * a * (1 - de)
+    CMq = -2 * eta * V_H * lr * a
+    Zw = -fc.qbar * fc.S / (fc.m * fc.U0) * CLa
+    Mq = fc.rho * fc.U0 * fc.S * fc.cbar**2 / (4 * fc.Iyy) * CMq
+    r = dict(V_H=V_H, CL_alpha_H=CLa, CM_alpha_H=CMa, CM_q_H=CMq, Zw_H=Zw, Mq_H=Mq)
+    wrong = dict(CL_alpha_H={"no_downwash": CLa / (1 - de)}, CM_alpha_H={"no_downwash": CMa / (1 - de)},
+                 Zw_H={"no_downwash": Zw / (1 - de)}, CM_q_H={"half": CMq / 2}, Mq_H={"half": Mq / 2})
+    return r, wrong
+
+
+def _ref_hw16_6(v):
+    """Closed forms for a 2x2 pair (16.116-16.121): lambda = tr/2 + j sqrt(det - tr^2/4);
+    the free response by scipy's expm."""
+    from scipy.linalg import expm
+
+    A, x0 = np.array(v["A"], dtype=float), np.array(v["x0"], dtype=float)
+    tr, det = float(np.trace(A)), float(np.linalg.det(A))
+    lam = complex(tr / 2, math.sqrt(det - tr**2 / 4))
+    wn = abs(lam)
+    r = dict(char_poly=np.array([-tr, det]), lambda_up=lam, zeta=-lam.real / wn, omega_n=wn,
+             T=2 * math.pi / lam.imag, t_amp=math.log(2) / abs(lam.real), x_t1=expm(A * v["t1"]) @ x0)
+    wrong = dict(char_poly={"trace_sign": np.array([tr, det])}, lambda_up={"conjugate": lam.conjugate()},
+                 zeta={"sign_lost": lam.real / wn}, t_amp={"no_log2": 1 / abs(lam.real)},
+                 x_t1={"transpose": expm(A.T * v["t1"]) @ x0})
+    return r, wrong
+
+
+def hw16_8_condition(v):
+    fc = flight_condition(v)
+    return fc.with_coefficients(Cl_beta=fc.coefficient("Cl_beta") * v["cl_beta_factor"])
+
+
+def _ref_hw16_8(v):
+    """16.253-16.258 by hand from the primed derivatives, and the spiral root of A_LD picked
+    by its eigenvector (smallpert.linear.modes)."""
+    from smallpert.linear.derivatives import lateral_derivatives, primed_lateral_derivatives
+    from smallpert.linear.models import lateral_matrices
+    from smallpert.linear.modes import lateral_modes, modes_by_name
+
+    fc = hw16_8_condition(v)
+    d = lateral_derivatives(fc)
+    p = primed_lateral_derivatives(d)
+    A = lateral_matrices(d)[0]
+    ml = modes_by_name(lateral_modes(A))
+
+    def parts(q):
+        return q.Lbeta * q.Nr - q.Lr * q.Nbeta, q.Nr - q.Lr * q.Nbeta / q.Lbeta, q.Lr * q.Nbeta / q.Nr
+
+    E, lam, Lb0 = parts(p)
+    Eu, lamu, Lbu = parts(d)
+    r = dict(E_spiral=E, lambda_spiral_approx=lam, lambda_spiral=ml["spiral"].eigenvalue.real, Lbeta_neutral=Lb0)
+    wrong = dict(E_spiral={"unprimed": Eu}, lambda_spiral_approx={"unprimed": lamu}, Lbeta_neutral={"unprimed": Lbu},
+                 lambda_spiral={"other_mode": ml["roll"].eigenvalue.real})
+    return r, wrong
+
+
+_REFERENCES.update({"hw16-8": _ref_hw16_8, "hw16-2": _ref_hw16_2, "hw16-3": _ref_hw16_3, "hw16-6": _ref_hw16_6, "hw16-9": _ref_hw16_9})
+MC_RIGHT.update({("hw16-8", "mc_dihedral"): 0, ("hw16-2", "mc_products"): 0, ("hw16-3", "mc_tail_arm"): 0, ("hw16-6", "mc_routh"): 0,
+                 ("hw16-9", "mc_washout"): 1})

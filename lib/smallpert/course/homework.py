@@ -66,6 +66,8 @@ def _draw(exercise: str, k: int) -> dict:
     ``weight`` scales mass and inertias; the aircraft then flies the same lift coefficient
     at U0 * sqrt(weight) (same altitude, so the same density), the coefficients kept."""
     rng = random.Random(f"smallpert-homework:{exercise}:{k}")
+    if exercise in _DRAW_HW:  # the hw16-N exercises (16.2-16.6, 16.9) draw their own (end of module)
+        return _DRAW_HW[exercise](rng, k, dict(SOURCE[exercise]))
     u = lambda a, b, nd=3: round(rng.uniform(a, b), nd)  # noqa: E731
     v = dict(SOURCE[exercise])
     w = u(0.85, 1.10)
@@ -697,3 +699,193 @@ def modes_of_matrix(A, U0: float, cbar: float) -> dict:
             m = mb[n]
             out.update({f"zeta_{s}": m.zeta, f"omega_n_{s}": m.omega_n, f"T_{s}": m.period, f"t_half_{s}": m.t_half})
     return out
+
+
+# --- homework hw16-N (16.2-16.6 and 16.9): variants, answers, multiple choices ----------------
+# Kept in one block so that the ex16-N definitions above stay as they are.
+
+HW_EXERCISES = ("hw16-2", "hw16-3", "hw16-6", "hw16-8", "hw16-9")
+EXERCISES = EXERCISES + HW_EXERCISES
+
+SOURCE.update({
+    # 16.8.5: the spiral criterion 16.258, with the dihedral effect C_l_beta scaled
+    "hw16-8": dict(aircraft="b747", condition="2", weight=1.0, speed=1.0, cl_beta_factor=1.0),
+    # 16.6: a 2x2 system x' = A x (the short period's form), its modes and one free response
+    "hw16-6": dict(A=((-0.6, 1.0), (-1.5, -0.8)), x0=(0.1, 0.0), t1=2.0),
+    # 16.3: the horizontal tail's share of Z_w and M_q, from its geometry (a B747-like tail)
+    "hw16-3": dict(aircraft="b747", condition="2", weight=1.0, speed=1.0, area_ratio=0.25, arm_ratio=3.0,
+                   a_H=4.5, downwash=0.4, eta=0.9),
+    # 16.2: a steady climbing turn (the force equation X, Y or Z linearized about it)
+    "hw16-2": dict(equation="Y", U0=100.0, alpha0_deg=5.0, theta0_deg=8.0, phi0_deg=30.0, psidot_deg_s=2.0),
+    # 16.9.7: the chapter's yaw damper (condition 2, zeta 0.30, washout 6 s) is variant 0
+    "hw16-9": dict(aircraft="b747", condition="2", weight=1.0, speed=1.0, zeta_target=0.30, tau=6.0),
+})
+
+
+def _weight_and_speed(rng, v):
+    """The weight (0.85-1.10, never within 2 % of 1) and an independent speed (qbar/I drawn
+    0.80-1.25 of the data's, never within 4 % of 1), as the ex16-N variants draw them."""
+    w = round(rng.uniform(0.85, 1.10), 3)
+    v["weight"] = w if abs(w - 1.0) >= 0.02 else round(w + (0.04 if w >= 1.0 else -0.04), 3)
+    r = round(rng.uniform(0.80, 1.25), 3)
+    r = r if abs(r - 1.0) >= 0.04 else round(r + (0.08 if r >= 1.0 else -0.08), 3)
+    v["speed"] = round(math.sqrt(v["weight"] * r), 4)
+    return v
+
+
+def _draw_hw16_9(rng, k, v):
+    # every B747 condition in turn; a damping target and a washout time constant each (the
+    # ranges keep the target within reach of the washed-out damper: tests/test_homework.py)
+    v = _weight_and_speed(rng, v)
+    c = ("2", "5", "7", "9", "10")[(k - 1) % 5]
+    lo, hi = (0.16, 0.22) if c == "2" else (0.20, 0.35)  # the approach condition's damper reaches less
+    v.update(condition=c, zeta_target=round(rng.uniform(lo, hi), 2), tau=round(rng.uniform(4.0, 8.0), 1))
+    return v
+
+
+def _draw_hw16_2(rng, k, v):
+    # the equation in turn; a steady climbing turn: speed, incidence, pitch, bank (either way), turn rate
+    u = lambda a, b, nd: round(rng.uniform(a, b), nd)  # noqa: E731
+    v.update(equation=("X", "Y", "Z")[(k - 1) % 3], U0=u(60.0, 250.0, 1), alpha0_deg=u(2.0, 10.0, 2),
+             theta0_deg=u(2.0, 12.0, 2), phi0_deg=u(10.0, 45.0, 1) * rng.choice((-1, 1)),
+             psidot_deg_s=u(1.0, 4.0, 2))
+    return v
+
+
+def _draw_hw16_3(rng, k, v):
+    # a B747 condition at a weight and speed, and a tail: S_H/S, l_H/cbar, its lift slope (1/rad),
+    # the downwash gradient and the tail efficiency
+    v = _weight_and_speed(rng, v)
+    u = lambda a, b, nd: round(rng.uniform(a, b), nd)  # noqa: E731
+    v.update(condition=("2", "5", "7", "9", "10")[(k - 1) % 5], area_ratio=u(0.18, 0.32, 3),
+             arm_ratio=u(2.5, 4.0, 2), a_H=u(3.5, 5.0, 2), downwash=u(0.30, 0.50, 3), eta=u(0.85, 1.0, 3))
+    return v
+
+
+def _draw_hw16_6(rng, k, v):
+    # a 2x2 A with complex roots (drawn until the discriminant is negative), stable in 3 variants
+    # of 4 (every 4th has a positive trace), an initial state and a time
+    u = lambda a, b, nd=2: round(rng.uniform(a, b), nd) + 0.0  # noqa: E731 (+ 0.0: no "-0.0")
+    while True:
+        a11, a22 = u(-1.5, 0.2), u(-1.5, 0.2)
+        if k % 4 == 0:
+            a11, a22 = abs(a11) * 0.3 + 0.05, -abs(a22) * 0.2
+            a11, a22 = round(a11, 2) + 0.0, round(a22, 2) + 0.0
+        a12, a21 = u(0.5, 3.0), -u(0.5, 3.0)
+        tr = a11 + a22
+        if (a11 - a22) ** 2 + 4 * a12 * a21 < -0.05 and abs(tr) > 0.05:
+            break
+    v.update(A=((a11, a12), (a21, a22)), x0=(u(-0.2, 0.2, 3) or 0.05, u(-0.2, 0.2, 3) or 0.05), t1=u(0.5, 4.0, 2))
+    return v
+
+
+def _draw_hw16_8(rng, k, v):
+    # a B747 condition at a weight and speed, its dihedral effect C_l_beta times 0.3-1.5 (never
+    # within 5 % of the data's): weak dihedral makes the spiral unstable
+    v = _weight_and_speed(rng, v)
+    f = round(rng.uniform(0.3, 1.5), 3)
+    v.update(condition=("2", "5", "7", "9", "10")[(k - 1) % 5],
+             cl_beta_factor=f if abs(f - 1.0) >= 0.05 else round(f + (0.1 if f >= 1.0 else -0.1), 3))
+    return v
+
+
+_DRAW_HW = {"hw16-8": _draw_hw16_8, "hw16-2": _draw_hw16_2, "hw16-3": _draw_hw16_3, "hw16-6": _draw_hw16_6, "hw16-9": _draw_hw16_9}
+
+_MOTION = ("u", "v", "w", "p", "q", "r")
+ANSWERS.update({
+    "hw16-8": {"E_spiral": _a(rtol=1e-4, atol=1e-9, unit="1/s^3", mistakes=("unprimed",)),
+               "lambda_spiral_approx": _a(rtol=1e-4, atol=1e-9, unit="1/s", mistakes=("unprimed",)),
+               "lambda_spiral": _a(rtol=1e-4, atol=1e-9, unit="1/s", mistakes=("other_mode",)),
+               "Lbeta_neutral": _a(rtol=1e-4, atol=1e-9, unit="1/s^2", mistakes=("unprimed",)),
+               "mc_dihedral": _mc("a", "b", "c", "d")},
+    "hw16-6": {"char_poly": _a((2,), 1e-6, 1e-9, mistakes=("trace_sign",)),
+               "lambda_up": _a(complex=True, rtol=1e-6, atol=1e-9, unit="1/s", mistakes=("conjugate",)),
+               "zeta": _a(rtol=1e-5, atol=1e-9, mistakes=("sign_lost",)), "omega_n": _a(rtol=1e-5, unit="1/s"),
+               "T": _a(rtol=1e-5, unit="s"), "t_amp": _a(rtol=1e-5, unit="s", mistakes=("no_log2",)),
+               "x_t1": _a((2,), 1e-5, 1e-9, mistakes=("transpose",)),
+               "mc_routh": _mc("a", "b", "c", "d")},
+    "hw16-3": {"V_H": _a(rtol=1e-4),
+               "CL_alpha_H": _a(rtol=1e-4, unit="1/rad", mistakes=("no_downwash",)),
+               "CM_alpha_H": _a(rtol=1e-4, unit="1/rad", mistakes=("no_downwash",)),
+               "CM_q_H": _a(rtol=1e-4, unit="1/rad", mistakes=("half",)),
+               "Zw_H": _a(rtol=1e-4, unit="1/s", mistakes=("no_downwash",)),
+               "Mq_H": _a(rtol=1e-4, unit="1/s", mistakes=("half",)),
+               "mc_tail_arm": _mc("a", "b", "c", "d")},
+    "hw16-2": {"rates0": _a((3,), 1e-4, 1e-9, "rad/s", mistakes=("degrees",)),
+               "c_motion": _a((6,), 1e-4, 1e-9, mistakes=("no_reference_rates",)),
+               "c_attitude": _a((2,), 1e-4, 1e-9, "m/s^2", mistakes=("wings_level",)),
+               "mc_products": _mc("a", "b", "c", "d")},
+    "hw16-9": {"zeta_dr_open": _a(), "omega_n_dr_open": _a(unit="1/s"),
+               "k_r": _a(rtol=1e-3, unit="s", mistakes=("sign",)),
+               "lambda_dr_kr": _a(complex=True, rtol=1e-3, atol=1e-6, unit="1/s", mistakes=("open_loop", "conjugate")),
+               "lambda_spiral_kr": _a(rtol=1e-3, atol=1e-6, unit="1/s", mistakes=("open_loop",)),
+               "k_r_wo": _a(rtol=1e-3, unit="s", mistakes=("no_washout", "sign")),
+               "lambda_dr_wo": _a(complex=True, rtol=1e-3, atol=1e-6, unit="1/s",
+                                  mistakes=("no_washout", "open_loop", "conjugate")),
+               "mc_washout": _mc("a", "b", "c", "d")},
+})
+
+HINTS.update({
+    "unprimed": "this uses the unprimed derivatives L_beta, N_r, ...; 16.253-16.258 use the primed ones "
+                "(16.236), which fold in the product of inertia.",
+    "trace_sign": "the sign of the first coefficient: det(lambda I - A) = lambda^2 - (a11 + a22) lambda + det A.",
+    "no_log2": "the time to half (or double) the amplitude is ln 2 / |sigma|, not 1/|sigma|.",
+    "transpose": "this is e^(A^T t) x0: the rows and columns of A are swapped somewhere.",
+    "no_downwash": "the downwash is missing: the tail's angle of attack grows by (1 - d epsilon/d alpha) "
+                   "times the wing's, not by the same amount.",
+    "half": "half the right value: in C_M_q the rate is made dimensionless with cbar/(2 U0), so the tail's "
+            "angle of attack q l_H / U0 brings a factor 2.",
+    "no_reference_rates": "this is the linearization about a straight climb (P0 = Q0 = R0 = 0): in a turn the "
+                          "reference angular velocity multiplies the velocity perturbations (Q0 w, R0 v, ...).",
+    "wings_level": "these are the weight's terms at wings level (16.29); with the bank Phi0 of the turn use "
+                   "the general 16.28.",
+    "sign": "the sign is wrong: with the loop delta_r = k_r r of the statement and N_dr < 0 (positive "
+            "rudder yaws the nose left), the gain that opposes the yaw rate is positive.",
+    "open_loop": "this is the open-loop root: close the loop (A + k_r b e_r^T) at your gain first.",
+    "no_washout": "this is what the plain yaw damper gives: the washout adds a state (the filter's) and "
+                  "changes both the gain and the root.",
+})
+
+MC.update({
+    "mc_dihedral": ("Reducing the dihedral effect (L'_beta less negative), the other derivatives fixed: what "
+                    "happens to the spiral mode, and why?",
+                    ("it becomes less stable: in the turn the spiral starts, the sideslip towards the low wing "
+                     "rolls the wings level through L'_beta, and less of it levels them less",
+                     "it becomes more stable: less dihedral means less rolling moment to bank the aircraft "
+                     "further into the turn the spiral starts",
+                     "nothing changes: the spiral root depends only on the yaw damping N'_r and on the "
+                     "weathercock stability N'_beta",
+                     "it turns into an oscillation: with less dihedral the spiral and the roll subsidence "
+                     "merge into the Dutch roll")),
+    "mc_routh": ("For a second-order characteristic equation lambda^2 + a1 lambda + a0 = 0 with real "
+                 "coefficients, when are both roots in the left half-plane?",
+                 ("exactly when a1 > 0 and a0 > 0: a1 is minus the sum of the roots, a0 their product",
+                  "exactly when a1^2 < 4 a0, so that the roots are complex",
+                  "exactly when a0 > 0, whatever the sign of a1",
+                  "exactly when a1 > 0, whatever the sign of a0")),
+    "mc_tail_arm": ("Why does the horizontal tail give most of an airliner's pitch damping M_q, although its "
+                    "area is a fraction of the wing's?",
+                    ("because its arm l_H enters twice: the pitch rate gives the tail an angle of attack "
+                     "q l_H / U0, and the extra lift acts on the same arm l_H",
+                     "because the tail's lift-curve slope is far larger than the wing's, so it lifts more "
+                     "for the same change of angle of attack",
+                     "because the elevator moves with the pitch rate and adds its own lift, which the wing "
+                     "cannot do since it has no elevator",
+                     "because the downwash of the wing doubles the tail's angle of attack while the aircraft "
+                     "is pitching, and only while pitching")),
+    "mc_products": ("Linearizing m(W' + P V - Q U) about the turn keeps the term -Q0 u but drops q u. Why?",
+                    ("because q u is a product of two perturbations, of second order in their size, while "
+                     "-Q0 u is a reference value times one perturbation, of first order",
+                     "because q is zero in a steady turn, so every term that contains it vanishes identically",
+                     "because the product q u is absorbed into the aerodynamic force perturbation Delta Z_A",
+                     "because the linearization keeps only the terms that contain a reference value twice")),
+    "mc_washout": ("Why do yaw dampers feed the yaw rate through a washout s/(s + 1/tau)?",
+                   ("because the washout adds phase lead at the Dutch-roll frequency, so the same gain gives "
+                    "more damping than the plain loop",
+                    "because in a steady turn the yaw rate is constant: the plain damper would hold rudder "
+                    "against every turn, while the washout blocks a steady yaw rate and passes the Dutch roll",
+                    "because the rudder's actuator cannot follow a yaw-rate signal faster than tau, so the "
+                    "filter keeps the rudder from saturating",
+                    "because without the filter the spiral root turns oscillatory and the closed loop loses "
+                    "its spiral mode altogether")),
+})
