@@ -626,7 +626,7 @@ def test_hw16_6_reference_against_numpy_and_an_integrator():
         w = np.linalg.eigvals(A)
         assert np.min(np.abs(w - r["lambda_up"])) < 1e-12 and r["lambda_up"].imag > 0
         assert np.allclose(np.poly(A)[1:], r["char_poly"], rtol=1e-12)
-        sol = solve_ivp(lambda t, x: A @ x, (0, v["t1"]), v["x0"], rtol=1e-11, atol=1e-14)
+        sol = solve_ivp(lambda t, x, A=A: A @ x, (0, v["t1"]), v["x0"], rtol=1e-11, atol=1e-14)
         assert np.allclose(sol.y[:, -1], r["x_t1"], rtol=1e-7, atol=1e-12), k
         sigma = r["lambda_up"].real
         assert math.exp(abs(sigma) * r["t_amp"]) == pytest.approx(2.0, rel=1e-12)

@@ -297,7 +297,7 @@ def _first_gain(zeta_of_gain, target, k_max=4.0, step=0.05):
     from smallpert.linear import control_design as cd
 
     ks = np.arange(0.0, k_max + step / 2, step)
-    for i, k in enumerate(ks):
+    for i, k in enumerate(ks):  # noqa: B007 (i is the bracket used after the loop)
         if zeta_of_gain(k) >= target:
             break
     else:
