@@ -23,9 +23,7 @@ CHAPTERS = sorted((ROOT / "chapters").glob("*.md"))
 # Section labels the notation page and the glossary link to that the chapters of this branch
 # do not carry yet (the chapter helpers add them above their headings): the lead empties this
 # set at merge; a label that exists must leave it (test_missing_labels_are_current).
-LABELS_PENDING = {"sec-16-2-2", "sec-16-2-3", "sec-16-3-2", "sec-16-6-1", "sec-16-6-2", "sec-16-7-1",
-                  "sec-16-7-2", "sec-16-7-4", "sec-16-7-5", "sec-16-8-2", "sec-16-8-3", "sec-16-8-4",
-                  "sec-16-8-5", "sec-16-9-1", "sec-16-9-2", "sec-16-9-7", "sec-16-9-8"}
+LABELS_PENDING: set[str] = set()
 
 
 def _chapter_text() -> str:

@@ -12,6 +12,9 @@ ROOT = Path(__file__).resolve().parents[1]
 CHAPTERS = sorted((ROOT / "chapters").glob("*.md"))
 
 
+TEXT_ONLY = {"notation", "glossary"}
+
+
 @pytest.mark.parametrize("chapter", CHAPTERS, ids=[p.stem for p in CHAPTERS])
 def test_notebook_matches_chapter(chapter):
     import jupytext
@@ -25,7 +28,9 @@ def test_notebook_matches_chapter(chapter):
     nb_cells = [(c.cell_type, c.source) for c in built.cells]
     assert nb_cells == src_cells, f"{nb_path.name} is stale: run `make`"
     code = [c for c in built.cells if c.cell_type == "code"]
-    assert code and all(c.execution_count is not None for c in code), "notebook not executed"
+    # the notation page and the glossary are text and directives only (nothing to execute)
+    assert code or chapter.stem in TEXT_ONLY, f"{nb_path.name}: a chapter without code"
+    assert all(c.execution_count is not None for c in code), "notebook not executed"
     assert not any(o.get("output_type") == "error" for c in code for o in c.outputs)
 
 

@@ -45,7 +45,7 @@ def test_tracked_locus_one_line_per_branch_and_a_square_at_the_start():
     branches = np.array([[-1.0 + 0j, -0.1 + 0.5j], [-1.1 + 0j, -0.2 + 0.4j], [-1.2 + 0j, -0.3 + 0.3j]])
     _, ax = plotting.new_figure()
     plotting.tracked_locus(ax, branches, [0.0, 1.0], branches[[0, 2]], label="k")
-    branch_lines = [ln for ln in ax.lines if ln.get_color() == "0.6"]
+    branch_lines = [ln for ln in ax.lines if ln.get_color() == "0.45"]  # 3:1 on white
     assert len(branch_lines) == 2
     assert np.allclose(branch_lines[1].get_xdata(), branches[:, 1].real)
     start = [ln for ln in ax.lines if ln.get_marker() == "s"][0]
