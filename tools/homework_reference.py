@@ -226,6 +226,10 @@ def reference(exercise: str, student_id: str = "", *, index: int | None = None):
 def accepted_keys(x: float, rtol: float, atol: float, angle: bool = False) -> set[str]:
     """Every tolerance cell that meets [x - tol, x + tol], tol = atol + rtol |x| (numpy's
     allclose): a value within tolerance always passes, one beyond about twice it never does."""
+    # The reference to 9 significant digits first: its last bits depend on the CPU's numerical
+    # kernels, and a sample point on a cell boundary would change the committed hash tables
+    # from one machine to the next (9 digits are far inside every tolerance here).
+    x = float(f"{float(x):.9g}")
     tol = atol + rtol * abs(x)
     pts = [x + tol * k / 16 for k in range(-16, 17)]
     if angle:  # the same direction one turn away (atan2 returns -pi or pi for a real negative)

@@ -116,6 +116,11 @@ def _draw_shapes(ax, shapes, *, transform=None, z=1, lw=1.0, alpha=1.0, gid=None
 
     kw = {} if transform is None else {"transform": transform}
     for k, sh in enumerate(shapes):
+        # Polygon(closed=True) appends the first vertex unless the last one equals it exactly;
+        # a shape that already ends where it starts (an ellipse) would then get one vertex
+        # more or less as rounding noise of its rotation falls: drop the near-duplicate here.
+        if len(sh) > 2 and np.allclose(sh[0], sh[-1], rtol=0.0, atol=1e-9):
+            sh = sh[:-1]
         ax.add_patch(Polygon(sh, closed=True, facecolor=FILL, edgecolor=EDGE, lw=lw, zorder=z,
                              alpha=alpha, gid=None if gid is None else f"{gid}-{k}", **kw))
 

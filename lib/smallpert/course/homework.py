@@ -644,7 +644,7 @@ class Checker:
 
         s = share(mode)
         if s <= 1e-6:
-            return f"{name}: ok (other modes' share {s:.1e} <= 1e-6)"
+            return f"{name}: ok (other modes' share below 1e-6)"  # its digits are rounding noise
         hint = " Hint: " + HINTS["other_mode"] if share("ph" if mode == "sp" else "sp") <= 1e-6 else ""
         raise CheckFailure(f"{name}: its share of the other modes is {s:.2e}, above the tolerance 1e-6: it is "
                            f"not a pure modal start (take the real part of the mode's right eigenvector).{hint}")
