@@ -21,14 +21,12 @@ def counts(path: Path) -> dict[str, int]:
     """passed, failed, skipped of one JUnit file (pytest's: testsuites/testsuite/testcase)."""
     root = ET.parse(path).getroot()
     passed = failed = skipped = 0
-    skipped_names = []
     for case in root.iter("testcase"):
         kinds = {child.tag for child in case}
         if kinds & {"failure", "error"}:
             failed += 1
         elif "skipped" in kinds:
             skipped += 1
-            skipped_names.append(case.find("skipped").get("message", ""))
         else:
             passed += 1
     return {"passed": passed, "failed": failed, "skipped": skipped}
