@@ -132,37 +132,37 @@ test-suite: $(DEV_STAMP)
 	scratch=$$(mktemp -d) && trap 'rm -rf "$$scratch"' EXIT && \
 	SMALLPERT_BOOK_DIR=$$scratch SMALLPERT_NBVAL_KERNELS=$(NBVAL_KERNELS) $(PY) -m pytest -q $(JUNIT) \
 	  -p no:cacheprovider -p tests.nbval_kernels -n 2 --dist loadfile --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval-sanitize.cfg \
-	  -m "not grading" --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py --ignore=tests/test_student_pages.py --ignore=tests/test_a11y.py \
-	  --ignore=tests/test_pdf.py --ignore=tests/test_build.py tests book/notebooks
+	  -m "not grading" --ignore=tests/book/test_browser.py --ignore=tests/book/test_explorables_browser.py --ignore=tests/book/test_student_pages.py --ignore=tests/book/test_a11y.py \
+	  --ignore=tests/book/test_pdf.py --ignore=tests/tools/test_build.py tests book/notebooks
 
-# The build tool on tiny project trees (tests/test_build.py): every build there is a real
+# The build tool on tiny project trees (tests/tools/test_build.py): every build there is a real
 # tools/build.py or make process with its own kernels, killed, interrupted or made to wait
 # on purpose, like the grading tests' sandboxes; its own budget (about 20 s, make bench).
 test-build: $(DEV_STAMP)
-	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider tests/test_build.py
+	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider tests/tools/test_build.py
 
-# The homework tests (tests/test_homework.py, tests/test_grading.py): the release, the
+# The homework tests (tests/homework/test_homework.py, tests/homework/test_grading.py): the release, the
 # solutions' full marks, and adversarial submissions graded in their sandboxes. One worker
 # a file (`--dist loadfile`): the adversarial set is graded once, by the worker of its file.
 test-grading: $(DEV_STAMP)
-	$(PY) -m pytest -q -rs $(JUNIT) -p no:cacheprovider -n 2 --dist loadfile -m grading tests/test_grading.py tests/test_homework.py tests/test_student_pack.py tests/test_gradescope.py
+	$(PY) -m pytest -q -rs $(JUNIT) -p no:cacheprovider -n 2 --dist loadfile -m grading tests/homework/test_grading.py tests/homework/test_homework.py tests/homework/test_student_pack.py tests/homework/test_gradescope.py
 
-# Every page of the HTML book in headless Chromium, offline (tests/test_browser.py), and
-# every explorable moved by its slider (tests/test_explorables_browser.py), the
-# accessibility checks (tests/test_a11y.py: axe-core, alt text, 320 px reflow, ...) and the
-# student's pages read as a textbook (tests/test_student_pages.py), on two workers, each
+# Every page of the HTML book in headless Chromium, offline (tests/book/test_browser.py), and
+# every explorable moved by its slider (tests/book/test_explorables_browser.py), the
+# accessibility checks (tests/book/test_a11y.py: axe-core, alt text, 320 px reflow, ...) and the
+# student's pages read as a textbook (tests/book/test_student_pages.py), on two workers, each
 # with its own browser (two cores, two renderers); the site is brought up to date first
 # (incremental; not with SKIP=browser).
 test-browser: $(DEV_STAMP) $(if $(filter browser,$(SKIPPED)),,html)
-	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs -n 2 --dist loadfile tests/test_a11y.py tests/test_browser.py tests/test_explorables_browser.py tests/test_student_pages.py
+	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs -n 2 --dist loadfile tests/book/test_a11y.py tests/book/test_browser.py tests/book/test_explorables_browser.py tests/book/test_student_pages.py
 
-# The PDF read back with pdftotext (tests/test_pdf.py); builds the PDF first (slow).
+# The PDF read back with pdftotext (tests/book/test_pdf.py); builds the PDF first (slow).
 test-pdf: $(DEV_STAMP) $(if $(filter browser,$(SKIPPED)),,pdf)
-	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs tests/test_pdf.py
+	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs tests/book/test_pdf.py
 
 unit: $(DEV_STAMP)
-	$(PY) -m pytest -q -p no:cacheprovider --ignore=tests/test_browser.py --ignore=tests/test_explorables_browser.py \
-	  --ignore=tests/test_a11y.py --ignore=tests/test_pdf.py tests
+	$(PY) -m pytest -q -p no:cacheprovider --ignore=tests/book/test_browser.py --ignore=tests/book/test_explorables_browser.py \
+	  --ignore=tests/book/test_a11y.py --ignore=tests/book/test_pdf.py tests
 
 # The property tests only, with fresh random examples on every run and many more of them
 # (the "explore" profile of tests/conftest.py). A failure prints the example and a

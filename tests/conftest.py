@@ -6,7 +6,6 @@ import os
 
 import pytest
 from hypothesis import HealthCheck, settings
-
 from smallpert.data import load_aircraft, load_printed
 
 # One Hypothesis profile for every run, loaded here so that it wins over the `ci` profile
@@ -29,13 +28,32 @@ def b747():
 
 
 @pytest.fixture(scope="session")
+def b747_cond2(b747):
+    """The Boeing 747's flight condition 2 (the book's running example), a FlightCondition."""
+    return b747.condition("2")
+
+
+@pytest.fixture
+def cli(capsys):
+    """The command line run in-process: ``cli("modes", "b747", "--json")`` gives
+    (exit status, stdout, stderr)."""
+    from smallpert.__main__ import main
+
+    def run(*argv):
+        code = main(list(argv))
+        captured = capsys.readouterr()
+        return code, captured.out, captured.err
+    return run
+
+
+@pytest.fixture(scope="session")
 def printed_b747():
     return load_printed("b747")
 
 
 # Files that take seconds each (measured with --durations): every notebook runs all its cells,
 # the symbolic and nonlinear-model tests derive and lambdify sympy models. The rest are short.
-# (tests/test_build.py, the longest file, runs alone: make test-build.)
+# (tests/tools/test_build.py, the longest file, runs alone: make test-build.)
 _LONG = ("*.ipynb",)
 _MEDIUM = ("test_nonlinear.py", "test_symbolic_*.py", "test_flying_qualities.py")
 
@@ -57,7 +75,7 @@ def pytest_collection_modifyitems(config, items):
 
 
 def pytest_configure(config):
-    config.addinivalue_line("markers", "grading: runs homework notebooks in sandboxes (tests/test_grading.py); "
+    config.addinivalue_line("markers", "grading: runs homework notebooks in sandboxes (tests/homework/test_grading.py); "
                             "time them alone with -m grading")
 
 

@@ -17,7 +17,7 @@ has no public way to reset it (the counter is the private
 re-importing python-control per notebook would cost what kernel reuse saves. The chapters
 name the systems they show, and reprs omit generic names, so the counter rarely reaches a
 notebook; the reset sets it to a fresh kernel's value for the cases where it does, and
-tests/test_build.py checks that an unnamed system is "sys[0]" in every chapter.
+tests/tools/test_build.py checks that an unnamed system is "sys[0]" in every chapter.
 """
 
 from __future__ import annotations

@@ -20,7 +20,7 @@ __all__ = ["ureg", "parse_quantity", "UnitParseError", "SI_UNITS", "MAX_MAGNITUD
 
 # The US customary units the sources print, as exact SI factors (the international foot and
 # pound of 1959, standard gravity): for showing a result in the source's units without
-# building pint's registry; tests/test_data.py checks them against pint.
+# building pint's registry; tests/lib/test_data.py checks them against pint.
 FT = 0.3048  # m per ft
 LBF = 0.45359237 * 9.80665  # N per lbf (a pound mass under standard gravity)
 SLUG = LBF / FT  # kg per slug (1 lbf s^2 / ft)

@@ -735,7 +735,7 @@ def _weight_and_speed(rng, v):
 
 def _draw_hw16_9(rng, k, v):
     # every B747 condition in turn; a damping target and a washout time constant each (the
-    # ranges keep the target within reach of the washed-out damper: tests/test_homework.py)
+    # ranges keep the target within reach of the washed-out damper: tests/homework/test_homework.py)
     v = _weight_and_speed(rng, v)
     c = ("2", "5", "7", "9", "10")[(k - 1) % 5]
     lo, hi = (0.16, 0.22) if c == "2" else (0.20, 0.35)  # the approach condition's damper reaches less

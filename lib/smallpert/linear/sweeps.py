@@ -169,7 +169,7 @@ def _fast_eigvals(stack: np.ndarray, step: int = 25) -> np.ndarray:
     characteristic polynomial is below 1e-14 of their size, i.e. that polynomial's roots
     to working precision. They are the eigenvalues of A only as well as the polynomial
     determines its roots: to rounding for well-separated roots (the B747 loci agree with
-    LAPACK to 1e-10 in tests/test_sweeps.py), less well as two roots approach each
+    LAPACK to 1e-10 in tests/lib/test_sweeps.py), less well as two roots approach each
     other (a root of multiplicity m moves by about eps^(1/m) under the rounding of the
     coefficients), and a root is not certified to be distinct from the others."""
     N, n, _ = stack.shape

@@ -2,7 +2,7 @@
 
 Each function derives one group of numbered equations from its premises; the forms the
 source prints are data in :data:`smallpert.symbolic.printed.modes` and the chapters and
-``tests/test_symbolic_modes_algebra.py`` compare the two.
+``tests/lib/test_symbolic_modes_algebra.py`` compare the two.
 
 - :func:`pair_factor`        (s - lambda)(s - lambda*) in sigma, omega and in zeta, omega_n
   (16.113-16.117, 16.135-16.137, 16.200-16.202, 16.216, 16.226);

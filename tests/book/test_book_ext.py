@@ -4,7 +4,7 @@ delimiters a display with ``\tag`` gets instead of Sphinx's ``split`` wrapper.""
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "book" / "_ext"))
 
 from math_tags import top_level, wrap_tagged  # noqa: E402
 
@@ -40,7 +40,7 @@ def test_labelled_tagged_display_is_numbered_and_linked_by_its_tag(tmp_path):
 
     src = tmp_path / "src"
     src.mkdir()
-    ext = Path(__file__).resolve().parents[1] / "book" / "_ext"
+    ext = Path(__file__).resolve().parents[2] / "book" / "_ext"
     (src / "conf.py").write_text(
         f"import sys; sys.path.insert(0, {str(ext)!r})\n"
         "extensions = ['myst_parser', 'math_tags']\n"

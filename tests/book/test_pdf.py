@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 PDF = Path(os.environ.get("SMALLPERT_PDF", ROOT / "book/_build/pdf/book.pdf"))
 TEX = re.compile(r"\\(?:begin|end|frac|tag|mathrm|mathbf|left|right|dot|hat|bar|alpha|delta|"
                  r"zeta|omega|sigma|theta|Theta|Delta|cdot|quad|[()\[\]])(?![A-Za-z])|\$\$|\$[^$\n]+\$")

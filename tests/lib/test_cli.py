@@ -6,17 +6,9 @@ import sys
 
 import pytest
 
-from smallpert.__main__ import main
 
-
-def run(capsys, *args):
-    code = main(list(args))
-    out = capsys.readouterr()
-    return code, out.out, out.err
-
-
-def test_modes_json_condition_2(capsys, printed_b747):
-    code, out, err = run(capsys, "modes", "b747", "--condition", "2", "--axis", "lon", "--json")
+def test_modes_json_condition_2(cli, printed_b747):
+    code, out, err = cli("modes", "b747", "--condition", "2", "--axis", "lon", "--json")
     assert code == 0, err
     doc = json.loads(out)
     assert doc["aircraft"] == "Boeing 747" and doc["condition"] == "2" and doc["axis"] == "lon"
@@ -32,22 +24,22 @@ def test_modes_json_condition_2(capsys, printed_b747):
     assert round(ph["zeta"], 4) == 0.0132 and round(ph["t_half_s"], 2) == 391.13 and round(ph["n_half"], 3) == 8.339
 
 
-def test_modes_human_output(capsys):
-    code, out, _ = run(capsys, "modes", "b747", "--condition", "2")
+def test_modes_human_output(cli):
+    code, out, _ = cli("modes", "b747", "--condition", "2")
     assert code == 0
     assert "short_period" in out and "-0.5515 +- j0.6879" in out and "391.13" in out
 
 
-def test_degenerated_phugoid_in_json(capsys):
-    code, out, _ = run(capsys, "modes", "b747", "--condition", "7", "--json")
+def test_degenerated_phugoid_in_json(cli):
+    code, out, _ = cli("modes", "b747", "--condition", "7", "--json")
     modes = {m["name"]: m for m in json.loads(out)["modes"]}
     ph = modes["phugoid_real"]
     assert ph["period_s"] is None and ph["t_half_s"] is None and ph["t_double_s"] > 0
     assert all(im == 0.0 for _, im in ph["eigenvalues"])
 
 
-def test_all_conditions_json_is_a_list(capsys):
-    code, out, _ = run(capsys, "modes", "b747", "--json")
+def test_all_conditions_json_is_a_list(cli):
+    code, out, _ = cli("modes", "b747", "--json")
     docs = json.loads(out)
     assert [d["condition"] for d in docs] == ["2", "5", "7", "9", "10"]
 
@@ -56,8 +48,8 @@ def test_all_conditions_json_is_a_list(capsys):
     (["modes", "b777"], "no such aircraft file"),
     (["modes", "b747", "--condition", "3"], "unknown condition id '3'"),
 ])
-def test_bad_input_exit_2_no_traceback(capsys, args, needle):
-    code, out, err = run(capsys, *args)
+def test_bad_input_exit_2_no_traceback(cli, args, needle):
+    code, out, err = cli(*args)
     assert code == 2 and needle in err and "Traceback" not in err and out == ""
 
 

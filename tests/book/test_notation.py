@@ -17,7 +17,7 @@ import pytest
 from smallpert.data import notation
 from smallpert.errors import DataError
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 CHAPTERS = sorted((ROOT / "chapters").glob("*.md"))
 
 # Section labels the notation page and the glossary link to that the chapters of this branch

@@ -23,11 +23,10 @@ from contextlib import redirect_stderr, redirect_stdout
 import pytest
 from hypothesis import event, given
 from hypothesis import strategies as st
-
-from smallpert.linear import flying_qualities as fq
 from smallpert.__main__ import main
 from smallpert.data import load_printed
 from smallpert.errors import DataError
+from smallpert.linear import flying_qualities as fq
 from smallpert.paths import data_dir
 
 AIRCRAFT = data_dir() / "aircraft"
@@ -230,14 +229,8 @@ ARG_CASES = [
 CASES = [*_generated_field_cases(), *FILE_CASES]
 
 
-def run(capsys, argv):
-    code = main(argv)
-    cap = capsys.readouterr()
-    return code, cap.out, cap.err
-
-
-def check_refused(capsys, argv, *, field=None, condition=None, file=None, needle=""):
-    code, out, err = run(capsys, [*argv, "--json"])
+def check_refused(cli, argv, *, field=None, condition=None, file=None, needle=""):
+    code, out, err = cli(*[*argv, "--json"])
     assert code == 2, (code, err, out[:300])
     assert err.startswith("smallpert: error: ") and err.count("\n") == 1, err
     assert "Traceback" not in err and needle in err, err
@@ -258,7 +251,7 @@ def test_enough_cases():
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
-def test_malformed_aircraft_file(tmp_path, capsys, case):
+def test_malformed_aircraft_file(tmp_path, cli, case):
     name, content, field, condition, needle = case
     if callable(content):  # a case whose file needs the library: made when it runs, not at collection
         content = content()
@@ -268,25 +261,25 @@ def test_malformed_aircraft_file(tmp_path, capsys, case):
     else:
         path.write_text(content, encoding="utf-8")
     axis = ["--axis", "lat"] if name.endswith("-lat") else []
-    check_refused(capsys, ["modes", str(path), *axis], field=field, condition=condition, file=path, needle=needle)
+    check_refused(cli, ["modes", str(path), *axis], field=field, condition=condition, file=path, needle=needle)
 
 
 @pytest.mark.parametrize("argv, file, needle", ARG_CASES, ids=[repr(a[1:])[:40] for a, _, _ in ARG_CASES])
-def test_bad_arguments(capsys, argv, file, needle):
-    check_refused(capsys, argv, file=file, needle=needle)
+def test_bad_arguments(cli, argv, file, needle):
+    check_refused(cli, argv, file=file, needle=needle)
 
 
 @pytest.mark.parametrize("kind", ["directory", "fifo"])
-def test_not_a_regular_file(tmp_path, capsys, kind):
+def test_not_a_regular_file(tmp_path, cli, kind):
     path = tmp_path / "plane.toml"
     path.mkdir() if kind == "directory" else os.mkfifo(path)
-    check_refused(capsys, ["modes", str(path)], file=path, needle="not a regular file")
+    check_refused(cli, ["modes", str(path)], file=path, needle="not a regular file")
 
 
-def test_human_output_of_an_error(tmp_path, capsys):
+def test_human_output_of_an_error(tmp_path, cli):
     path = tmp_path / "plane.toml"
     path.write_text(set_value(B747, C2, "weight", '"9**9**9 lbf"'), encoding="utf-8")
-    code, out, err = run(capsys, ["modes", str(path)])
+    code, out, err = cli(*["modes", str(path)])
     assert code == 2 and out == ""
     assert err == (f"smallpert: error: file {path}, condition '2', field 'weight': cannot read '9**9**9 lbf' "
                    "as a number followed by a unit (such as \"5500 ft**2\"; no arithmetic)\n")
@@ -382,10 +375,10 @@ def test_fifo_does_not_block(tmp_path):
 
 @pytest.mark.parametrize("aircraft", ["b747", "navion"])
 @pytest.mark.parametrize("axis", ["lon", "lat"])
-def test_success_leaves_stderr_clean(capsys, aircraft, axis):
+def test_success_leaves_stderr_clean(cli, aircraft, axis):
     with warnings.catch_warnings(record=True) as caught:  # the CLI turns a RuntimeWarning into an error
         warnings.simplefilter("always")
-        code, out, err = run(capsys, ["modes", aircraft, "--axis", axis, "--json"])
+        code, out, err = cli(*["modes", aircraft, "--axis", axis, "--json"])
     assert code == 0 and err == "" and not caught, (err, [str(w.message) for w in caught])
     assert len(json.loads(out)) >= 1
 

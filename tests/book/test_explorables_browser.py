@@ -21,7 +21,7 @@ import pytest
 from scipy.linalg import expm
 from scipy.optimize import linear_sum_assignment
 
-from browser_env import CHROMIUM, FLAGS, LOCAL, SITE
+from tests.browser_env import CHROMIUM, FLAGS, LOCAL, SITE
 
 # The free responses the chapters show: initial state and the states plotted.
 RESPONSES = {"static-margin": ((0.0, 1.0, 0.0, 0.0), [0, 1]),

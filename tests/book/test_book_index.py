@@ -4,7 +4,7 @@ rendered with links to the targets of the one page, and the book's summary label
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "book" / "_ext"))
 
 from book_index import _INDEX_SECTION, render_index  # noqa: E402
 

@@ -253,7 +253,7 @@ def lat2(b747):
 
 
 @pytest.fixture(scope="module")
-def lon2(b747):
+def lon_analysis_cond2(b747):
     return longitudinal_analysis(b747.condition("2"))
 
 
@@ -319,9 +319,9 @@ def test_modal_feedback_moves_only_the_dutch_roll(lat2, inp):
     assert cl["dutch_roll"].zeta == pytest.approx(0.30, abs=1e-8)
 
 
-def test_phugoid_attitude_loop(lon2, b747):
+def test_phugoid_attitude_loop(lon_analysis_cond2, b747):
     fc = b747.condition("2")
-    d, A, B, modes = lon2
+    d, A, B, modes = lon_analysis_cond2
 
     def ph(k):
         return modes_by_name(longitudinal_modes(cd.single_loop(A, B, 1, 3, k), fc.U0, fc.cbar))["phugoid"]
@@ -364,8 +364,8 @@ def test_lqr_locus_limits(lat2):
     assert ev[0].real.min() < ev[1].real.min()  # cheap control pushes roots left
 
 
-def test_phugoid_cancellation(lon2):
-    d, A, B, modes = lon2
+def test_phugoid_cancellation(lon_analysis_cond2):
+    d, A, B, modes = lon_analysis_cond2
     ph = modes_by_name(modes)["phugoid"]
     P = cd.spectral_projector(A, ph.eigenvalues)
     assert np.allclose(P @ P, P, atol=1e-10)
@@ -386,8 +386,8 @@ def test_phugoid_cancellation(lon2):
     assert 0.0 <= residual <= 1.0
 
 
-def test_impulse_term_matches_expm(lon2):
-    d, A, B, modes = lon2
+def test_impulse_term_matches_expm(lon_analysis_cond2):
+    d, A, B, modes = lon_analysis_cond2
     t = np.array([0.0, 1.0, 3.0, 7.0])
     X = cd.impulse_term(A, B[:, 1], 0.2, t, 1.0)
     assert np.allclose(X[:, 0], 0.0)

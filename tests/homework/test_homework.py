@@ -30,7 +30,7 @@ from smallpert.course import homework
 from smallpert.course.homework import (ANSWERS, EXERCISES, N_VARIANTS, Checker, CheckFailure, HomeworkError,
                                 variant_index)
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
 import grade  # noqa: E402
 import homework_reference as ref  # noqa: E402

@@ -33,11 +33,6 @@ def consistent(fc, gamma0=None):
     return fc.with_coefficients(CL=fc.m * fc.g * math.cos(fc.gamma0) / (fc.qbar * fc.S))
 
 
-@pytest.fixture(scope="module")
-def cond2():
-    return load_aircraft("b747").condition("2")
-
-
 @pytest.mark.parametrize("ac,cid", [("b747", "2"), ("b747", "5"), ("b747", "9")])
 def test_model_atmosphere_is_the_isa_in_its_layer(ac, cid):
     """The model's closed-form density rho0 (1 - k_T Z_E)^n exp(k_x Z_E) and speed of sound
@@ -56,7 +51,7 @@ def test_model_atmosphere_is_the_isa_in_its_layer(ac, cid):
         assert a == pytest.approx(isa(h).speed_of_sound / ref.speed_of_sound, rel=1e-6), h
 
 
-def test_leaving_the_layer_is_refused(cond2):
+def test_leaving_the_layer_is_refused(b747_cond2):
     """Outside the reference condition's ISA layer the closed form would be extrapolated:
     a trim or a flight there is refused by name, not computed wrongly."""
     model = LongitudinalModel.from_condition(load_aircraft("b747").condition("5"))  # 6096 m, troposphere
@@ -81,14 +76,14 @@ def test_trim_of_consistent_data_is_the_reference_condition(ac, cid):
     assert np.abs(model.rates(tr.x, tr.u)[:4]).max() < 1e-9
 
 
-def test_trim_of_the_data_as_printed_balances_the_weight(cond2):
+def test_trim_of_the_data_as_printed_balances_the_weight(b747_cond2):
     """The tabulated C_L = 1.108 is slightly more than the weight needs: the trim finds the
     incidence that removes the excess. To first order the lift and the thrust component
     T alpha = qbar S C_D alpha together balance the weight, and the moment stays zero."""
-    model = LongitudinalModel.from_condition(cond2)
+    model = LongitudinalModel.from_condition(b747_cond2)
     tr = model.trim()
-    clw = cond2.m * cond2.g / (cond2.qbar * cond2.S)
-    c = cond2.coefficient
+    clw = b747_cond2.m * b747_cond2.g / (b747_cond2.qbar * b747_cond2.S)
+    c = b747_cond2.coefficient
     # first order in alpha and delta_e: lift and moment balance
     A = np.array([[c("CL_alpha") + c("CD"), c("CL_de")], [c("CM_alpha"), c("CM_de")]])
     alpha, de = np.linalg.solve(A, [clw - c("CL"), 0.0])
@@ -140,12 +135,12 @@ def test_data_as_printed_differ_only_where_C_L_enters(ac, cid):
     assert np.abs(A - A_trim)[differ].max() < 0.05 * np.abs(A - A_lon)[differ].max() + 1e-9
 
 
-def test_density_gradient_column(cond2):
+def test_density_gradient_column(b747_cond2):
     """ISA density: the Jacobian gains an h column (absent from 16.147b, since 16.71 drops
     the z_E dependence) equal to the analytic d rho/dh terms: at a trim with C_M = 0,
     dV'/dh = -(D/m) rho'/rho, d alpha'/dh = -(L/(m V)) rho'/rho / (1 - Z_wdot), dq'/dh
     from C_M_alphadot alpha' only."""
-    fc = consistent(cond2)
+    fc = consistent(b747_cond2)
     isa_m = LongitudinalModel.from_condition(fc, density="isa")
     cst_m = LongitudinalModel.from_condition(fc, density="constant")
     tr = isa_m.trim()
@@ -168,12 +163,12 @@ def test_density_gradient_column(cond2):
     assert A[5, 0] == pytest.approx(1.0, rel=1e-6)
 
 
-def test_small_nonlinear_response_is_the_linear_one_and_errors_are_second_order(cond2):
+def test_small_nonlinear_response_is_the_linear_one_and_errors_are_second_order(b747_cond2):
     """An elevator doublet: the nonlinear response (solve_ivp) approaches python-control's
     linear response as the amplitude shrinks, the error falling as the amplitude squared.
     The command has short ramps whose corners lie on the time grid, so that the first-order
     hold of ``forced_response`` and the nonlinear integration see the same input."""
-    fc = consistent(cond2)
+    fc = consistent(b747_cond2)
     model = LongitudinalModel.from_condition(fc, density="constant")
     tr = model.trim()
     sys = longitudinal_system(longitudinal_derivatives(fc), name="nl_test_lon")
@@ -195,10 +190,10 @@ def test_small_nonlinear_response_is_the_linear_one_and_errors_are_second_order(
     assert np.all((ratio > 1.6) & (ratio < 2.4)), ratio
 
 
-def test_free_response_from_nonlinear_state(cond2):
+def test_free_response_from_nonlinear_state(b747_cond2):
     """The linear free response from a state given in nonlinear variables: the round trip
     of the change of variables, and agreement for a small perturbation."""
-    model = LongitudinalModel.from_condition(consistent(cond2), density="constant")
+    model = LongitudinalModel.from_condition(consistent(b747_cond2), density="constant")
     tr = model.trim()
     x0 = tr.x.copy()
     x0[0] += 0.5
@@ -208,37 +203,37 @@ def test_free_response_from_nonlinear_state(cond2):
     assert np.allclose(y0, perturbation_map(tr.V) @ (x0 - tr.x)[:4], rtol=1e-2, atol=1e-6)  # first order
     t = np.linspace(0.0, 60.0, 301)
     res = model.simulate(tr, t, x0=x0)
-    sys = longitudinal_system(longitudinal_derivatives(consistent(cond2)), name="nl_test_free")
+    sys = longitudinal_system(longitudinal_derivatives(consistent(b747_cond2)), name="nl_test_free")
     _, y = responses.free_response(sys, y0, t)
     lin, non = from_linear_states(tr, y), res.perturbations(tr)
     assert np.abs(lin - non).max(axis=1)[0] < 0.01 * 0.5
     assert np.abs(lin - non).max(axis=1)[1] < 0.01 * math.radians(0.3)
 
 
-def test_integration_restarts_at_break_points(cond2):
+def test_integration_restarts_at_break_points(b747_cond2):
     """A step at a break point: the response is the same whether t_eval contains the jump
     or not, and the steady climb after a thrust step has the energy balance dh/dt = dT V/W."""
-    model = LongitudinalModel.from_condition(consistent(cond2), density="constant")
+    model = LongitudinalModel.from_condition(consistent(b747_cond2), density="constant")
     tr = model.trim()
     dT = 0.05 * tr.thrust
     t = np.linspace(0.0, 2000.0, 401)
     res = model.simulate(tr, t, thrust=lambda s: dT if s >= 10.0 else 0.0, breakpoints=[10.0],
                          rtol=1e-9)
     hdot = np.gradient(res.x[4], t)[-50:].mean()
-    assert hdot == pytest.approx(dT * tr.V / (cond2.m * cond2.g), rel=0.02)
+    assert hdot == pytest.approx(dT * tr.V / (b747_cond2.m * b747_cond2.g), rel=0.02)
 
 
-def test_bad_arguments(cond2):
+def test_bad_arguments(b747_cond2):
     with pytest.raises(ModelError, match="closed-form ISA range"):
         isa_layer(25000.0)
     with pytest.raises(ModelError):
-        LongitudinalModel.from_condition(cond2, density="exponential")
+        LongitudinalModel.from_condition(b747_cond2, density="exponential")
     with pytest.raises(ModelError):
-        LongitudinalModel.from_condition(cond2, cl0="guess")
+        LongitudinalModel.from_condition(b747_cond2, cl0="guess")
     with pytest.raises(ModelError):
-        LongitudinalModel.from_condition(cond2, thrust_law="rocket")
+        LongitudinalModel.from_condition(b747_cond2, thrust_law="rocket")
     with pytest.raises(ModelError):
-        LongitudinalModel.from_condition(cond2).trim(V=25.0)  # would need alpha > 30 deg
+        LongitudinalModel.from_condition(b747_cond2).trim(V=25.0)  # would need alpha > 30 deg
 
 
 @pytest.mark.parametrize("cid", ["2", "7"])

@@ -14,7 +14,7 @@ import matplotlib as mpl
 import pytest
 from matplotlib.colors import to_rgb
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def luminance(colour) -> float:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from hypothesis import settings
 
-CONFTEST = Path(__file__).with_name("conftest.py")
+CONFTEST = Path(__file__).resolve().parents[1] / "conftest.py"
 
 
 def test_this_run_uses_the_suite_profile():

@@ -29,18 +29,13 @@ from smallpert.units import SLUG_FT2
 
 
 @pytest.fixture(scope="module")
-def cond2(b747):
-    return b747.condition("2")
-
-
-@pytest.fixture(scope="module")
 def printed():
     return load_printed("b747_lateral")
 
 
 @pytest.fixture(scope="module")
-def chain(cond2):
-    return lateral_analysis(cond2)
+def chain(b747_cond2):
+    return lateral_analysis(b747_cond2)
 
 
 def close_to_print(computed, text, units_of_last_digit=1.0):
@@ -79,7 +74,7 @@ def test_primed_derivatives_as_printed(chain, printed, name):
     assert close_to_print(getattr(chain[0], name), printed["primed"][name])
 
 
-def test_A_LD_as_printed_except_gravity_term(chain, printed, cond2):
+def test_A_LD_as_printed_except_gravity_term(chain, printed, b747_cond2):
     A = chain[1]
     rows = printed["A_LD"]["rows"]
     for i in range(4):
@@ -89,7 +84,7 @@ def test_A_LD_as_printed_except_gravity_term(chain, printed, cond2):
             assert close_to_print(A[i, j], rows[i][j]), (i, j)
     # 16.244b has g/U0 there; 16.247 prints 0, yet its eigenvalues need g/U0
     assert rows[1][3] == "0"
-    assert A[1, 3] == pytest.approx(cond2.g / cond2.U0)
+    assert A[1, 3] == pytest.approx(b747_cond2.g / b747_cond2.U0)
     A_print = np.array([[printed_value(x) for x in row] for row in rows])
     assert np.min(np.abs(np.linalg.eigvals(A_print))) < 1e-12  # phi decouples: a zero root
 
@@ -138,12 +133,12 @@ def test_modes_agree_with_python_control(b747, cid):
     assert dr.zeta == pytest.approx(zeta[k]) and dr.omega_n == pytest.approx(wn[k])
 
 
-def test_state_orders_and_six_state_form_are_one_system(cond2):
+def test_state_orders_and_six_state_form_are_one_system(b747_cond2):
     for gamma0 in (0.0, 0.08):
-        d = lateral_derivatives(cond2.with_values(gamma0=gamma0))
+        d = lateral_derivatives(b747_cond2.with_values(gamma0=gamma0))
         A4, B4 = lateral_matrices(d)
         Av, Bv = lateral_matrices(d, "v,p,r,phi")
-        T = lateral_transform(cond2.U0)
+        T = lateral_transform(b747_cond2.U0)
         assert np.allclose(T @ Av @ np.linalg.inv(T), A4) and np.allclose(T @ Bv, B4)
         A6, B6 = lateral_matrices_6(d)
         keep = [0, 1, 2, 4]
@@ -153,11 +148,11 @@ def test_state_orders_and_six_state_form_are_one_system(cond2):
         assert np.allclose(ev6, ev4, atol=1e-7)
 
 
-def test_hybrid_mass_matrix_is_16_91b(cond2):
-    d = lateral_derivatives(cond2)
-    M, K, G = lateral_hybrid(d, m=cond2.m)
-    assert M[1, 2] == M[2, 1] == -cond2.Ixz
-    Ixx_p, Izz_p, Ixz_p = primed_inertias(cond2.Ixx, cond2.Izz, cond2.Ixz)
+def test_hybrid_mass_matrix_is_16_91b(b747_cond2):
+    d = lateral_derivatives(b747_cond2)
+    M, K, G = lateral_hybrid(d, m=b747_cond2.m)
+    assert M[1, 2] == M[2, 1] == -b747_cond2.Ixz
+    Ixx_p, Izz_p, Ixz_p = primed_inertias(b747_cond2.Ixx, b747_cond2.Izz, b747_cond2.Ixz)
     Minv = np.linalg.inv(M)  # 16.91d: 1/I'_xx, 1/I'_xz, 1/I'_zz
     assert Minv[1, 1] == pytest.approx(1 / Ixx_p) and Minv[1, 2] == pytest.approx(1 / Ixz_p)
     assert Minv[2, 2] == pytest.approx(1 / Izz_p)
@@ -171,8 +166,8 @@ def test_zero_product_of_inertia_makes_primed_equal_hatted():
     assert math.isinf(primed_inertias(fc.Ixx, fc.Izz, 0.0)[2])
 
 
-def test_six_state_modes_include_crossrange_and_heading(cond2):
-    d, A6, B6, modes = lateral_analysis(cond2, order="6")
+def test_six_state_modes_include_crossrange_and_heading(b747_cond2):
+    d, A6, B6, modes = lateral_analysis(b747_cond2, order="6")
     names = [m.name for m in modes]
     assert names == ["roll", "spiral", "dutch_roll", "crossrange", "heading"]
     for m in modes[:3]:
@@ -295,17 +290,17 @@ def test_approximations_against_full_model(b747):
         assert ap.spiral_stable(d) == m["spiral"].stable
 
 
-def test_spiral_criterion_is_the_exact_stability_boundary(cond2):
+def test_spiral_criterion_is_the_exact_stability_boundary(b747_cond2):
     """16.258 is derived from a crude approximation, yet the full model's spiral root crosses
     zero exactly where L_beta N_r = L_r N_beta (the constant term of Delta_LD vanishes)."""
     for clb in np.linspace(-0.03, -0.08, 11):
-        d = lateral_derivatives(cond2.with_coefficients(Cl_beta=clb))
+        d = lateral_derivatives(b747_cond2.with_coefficients(Cl_beta=clb))
         spiral = modes_by_name(lateral_modes(lateral_matrices(d)[0]))["spiral"]
         assert ap.spiral_stable(d) == spiral.stable
 
 
-def test_dutch_roll_with_side_force_due_to_yaw_rate(cond2):
-    d = lateral_derivatives(cond2.with_coefficients(CY_r=0.4))
+def test_dutch_roll_with_side_force_due_to_yaw_rate(b747_cond2):
+    d = lateral_derivatives(b747_cond2.with_coefficients(CY_r=0.4))
     full, crude = ap.dutch_roll(d), ap.dutch_roll(d, neglect_Yr=True)
     assert full.omega_n != pytest.approx(crude.omega_n)
     lam = np.linalg.eigvals(ap.dutch_roll_matrix(d)[0])
@@ -479,11 +474,11 @@ def test_vector_and_side_force_derivative_rotation():
     assert side_force_rate_to_stability(Yp, Yr, -a) == pytest.approx((1.0, 0.0))
 
 
-def test_modes_in_either_state_order(cond2):
-    d1, A1, _, m1 = lateral_analysis(cond2)
-    d2, A2, _, m2 = lateral_analysis(cond2, order="v,p,r,phi")
+def test_modes_in_either_state_order(b747_cond2):
+    d1, A1, _, m1 = lateral_analysis(b747_cond2)
+    d2, A2, _, m2 = lateral_analysis(b747_cond2, order="v,p,r,phi")
     assert [m.name for m in m1] == [m.name for m in m2]
-    T = lateral_transform(cond2.U0)
+    T = lateral_transform(b747_cond2.U0)
     for a, b in zip(m1, m2, strict=True):
         assert np.allclose(a.eigenvalues, b.eigenvalues)
         va, vb = a.eigenvector, T @ b.eigenvector

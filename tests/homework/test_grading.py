@@ -19,7 +19,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 GRADE = ROOT / "tools" / "grade.py"
 pytestmark = pytest.mark.grading
 sys.path.insert(0, str(ROOT / "tools"))

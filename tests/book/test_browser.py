@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from browser_env import CHROMIUM, FLAGS, LOCAL, SITE
+from tests.browser_env import CHROMIUM, FLAGS, LOCAL, SITE
 
 # One pass over the rendered DOM; returns what the tests below assert on. Text inside
 # code (pre, code), scripts, styles and typeset math (mjx-container) is not prose.

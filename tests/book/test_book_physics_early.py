@@ -22,7 +22,7 @@ from smallpert.linear.derivatives import longitudinal_derivatives
 from smallpert.linear.models import longitudinal_matrices
 from smallpert.units import FT
 
-CHAPTERS = Path(__file__).resolve().parents[1] / "chapters"
+CHAPTERS = Path(__file__).resolve().parents[2] / "chapters"
 SLUG_FT2 = 14.5939029 * FT**2  # kg m^2 per slug ft^2 (exact factors)
 
 

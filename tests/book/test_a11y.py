@@ -1,5 +1,5 @@
 """Accessibility of the HTML book (WCAG 2.1 A and AA), every page opened from file:// in
-headless Chromium (Debian's, driven by Playwright), offline, as tests/test_browser.py does,
+headless Chromium (Debian's, driven by Playwright), offline, as tests/book/test_browser.py does,
 in a file of its own so that `make test-browser` runs it beside the other checks (two
 workers): axe-core (vendored, tests/vendor/axe-core) on every page; every figure image has a
 real text alternative; at 320 CSS px no page scrolls sideways (WCAG 1.4.10 Reflow); no table
@@ -20,9 +20,9 @@ from pathlib import Path
 
 import pytest
 
-from browser_env import CHROMIUM, FLAGS, LOCAL, SITE
+from tests.browser_env import CHROMIUM, FLAGS, LOCAL, SITE
 
-AXE = Path(__file__).parent / "vendor" / "axe-core" / "axe.min.js"
+AXE = Path(__file__).resolve().parents[1] / "vendor" / "axe-core" / "axe.min.js"
 AXE_VERSION = "4.14.1"
 AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
 NARROW = 320  # CSS px, WCAG 1.4.10

@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SITE = ROOT / "book" / "_build" / "site" / "_build" / "html"
 TOC = ROOT / "book" / "_toc.yml"
 PROSE_LIMIT = 3000  # words of prose on one page: about one sitting (issue 19, section 5)

@@ -8,18 +8,13 @@ import numpy as np
 import pytest
 from hypothesis import given, strategies as st
 
-from smallpert.data import load_aircraft, load_printed, printed_tolerance, printed_value
+from smallpert.data import load_printed, printed_tolerance, printed_value
 from smallpert.linear.derivatives import lateral_derivatives
 from smallpert.linear.models import lateral_matrices
 from smallpert.linear.lti import characteristic_polynomial
 from smallpert.linear.modes import lateral_modes, mode_real_part
 from smallpert.linear.sweeps import (affine_stack, batch_eigvals, coefficient_stack, find_threshold, find_thresholds,
                               lateral_builder, sort_rows, track)
-
-
-@pytest.fixture(scope="module")
-def cond2():
-    return load_aircraft("b747").condition("2")
 
 
 @pytest.fixture(scope="module")
@@ -40,11 +35,11 @@ def test_caption_grids(loci):
 
 
 @pytest.mark.parametrize("coefficient", ["Cl_beta", "Cn_beta", "Cn_r", "CY_beta"])
-def test_affine_stack_equals_point_by_point(cond2, coefficient):
+def test_affine_stack_equals_point_by_point(b747_cond2, coefficient):
     values = np.linspace(-0.5, 0.5, 7)
-    stack = coefficient_stack(cond2, coefficient, values)
+    stack = coefficient_stack(b747_cond2, coefficient, values)
     for v, A in zip(values, stack, strict=True):
-        ref = lateral_matrices(lateral_derivatives(cond2.with_coefficients(**{coefficient: v})))[0]
+        ref = lateral_matrices(lateral_derivatives(b747_cond2.with_coefficients(**{coefficient: v})))[0]
         assert np.allclose(A, ref, rtol=1e-12, atol=1e-14)
 
 
@@ -53,9 +48,9 @@ def test_affine_stack_refuses_a_nonlinear_model():
         affine_stack(lambda v: np.array([[v**2]]), [0.0, 1.0, 2.0])
 
 
-def test_batch_agrees_with_per_point_eigvals(cond2):
+def test_batch_agrees_with_per_point_eigvals(b747_cond2):
     values = np.linspace(-0.041, -0.561, 400)
-    stack = coefficient_stack(cond2, "Cl_beta", values)
+    stack = coefficient_stack(b747_cond2, "Cl_beta", values)
     w = batch_eigvals(stack)
     for k in range(0, len(values), 37):
         assert np.allclose(np.sort_complex(w[k]), np.sort_complex(np.linalg.eigvals(stack[k])), atol=1e-10)
@@ -64,9 +59,9 @@ def test_batch_agrees_with_per_point_eigvals(cond2):
     assert np.allclose(w0, sort_rows(np.linalg.eigvals(stack)))
 
 
-def test_tracking_gives_continuous_branches(cond2):
+def test_tracking_gives_continuous_branches(b747_cond2):
     values = np.linspace(-0.041, -0.561, 2000)
-    w = batch_eigvals(coefficient_stack(cond2, "Cl_beta", values))
+    w = batch_eigvals(coefficient_stack(b747_cond2, "Cl_beta", values))
     step = np.max(np.abs(np.diff(w, axis=0)))
     assert step < 1e-3
     # the branches keep their identity: column 0 is always the upper Dutch-roll root
@@ -99,12 +94,12 @@ def test_batch_eigvals_rejects_bad_shapes():
         batch_eigvals(np.zeros((3, 4)))
 
 
-def test_threshold_finder_against_dense_sweep(cond2):
-    A_of = lateral_builder(cond2, "Cl_beta")
+def test_threshold_finder_against_dense_sweep(b747_cond2):
+    A_of = lateral_builder(b747_cond2, "Cl_beta")
     th = find_threshold(A_of, "dutch_roll", -0.40, -0.561)
     dense = np.linspace(-0.40, -0.561, 1611)
     re = np.array([mode_real_part(lateral_modes(A), "dutch_roll")
-                   for A in coefficient_stack(cond2, "Cl_beta", dense)])
+                   for A in coefficient_stack(b747_cond2, "Cl_beta", dense)])
     k = int(np.nonzero(np.diff(np.sign(re)))[0][0])
     assert min(dense[k], dense[k + 1]) <= th.value <= max(dense[k], dense[k + 1])
     assert abs(mode_real_part(lateral_modes(A_of(th.value)), "dutch_roll")) < 1e-9
@@ -112,22 +107,22 @@ def test_threshold_finder_against_dense_sweep(cond2):
     assert th.becomes == "stable"
 
 
-def test_spiral_threshold_is_the_exact_criterion(cond2):
+def test_spiral_threshold_is_the_exact_criterion(b747_cond2):
     """Re(lambda_spiral) = 0 where L_beta N_r = L_r N_beta, i.e. Cl_beta = Cl_r Cn_beta / Cn_r."""
-    c = cond2.coefficient
+    c = b747_cond2.coefficient
     exact = c("Cl_r") * c("Cn_beta") / c("Cn_r")
-    (th,) = find_thresholds(lateral_builder(cond2, "Cl_beta"), "spiral", np.linspace(-0.041, -0.561, 14))
+    (th,) = find_thresholds(lateral_builder(b747_cond2, "Cl_beta"), "spiral", np.linspace(-0.041, -0.561, 14))
     assert th.value == pytest.approx(exact, abs=1e-9)
-    (th2,) = find_thresholds(lateral_builder(cond2, "Cn_beta"), "spiral", np.linspace(-0.07, 0.69, 20))
+    (th2,) = find_thresholds(lateral_builder(b747_cond2, "Cn_beta"), "spiral", np.linspace(-0.07, 0.69, 20))
     assert th2.value == pytest.approx(c("Cl_beta") * c("Cn_r") / c("Cl_r"), abs=1e-9)
 
 
-def test_caption_thresholds(cond2, loci):
+def test_caption_thresholds(b747_cond2, loci):
     """The four thresholds the captions of Figures 16.38-16.39 state, found by root finding:
     each caption inequality holds, and the root lies within one unit of the caption's last
     digit of the stated value."""
     g1, g2 = _grid(loci["Cl_beta_range"]), _grid(loci["Cn_beta_range"])
-    clb, cnb = lateral_builder(cond2, "Cl_beta"), lateral_builder(cond2, "Cn_beta")
+    clb, cnb = lateral_builder(b747_cond2, "Cl_beta"), lateral_builder(b747_cond2, "Cn_beta")
     cases = [
         (clb, g1, "spiral", loci["Cl_beta_spiral_stable_below"], "stable", -1),
         (clb, g1, "dutch_roll", loci["Cl_beta_dutch_roll_unstable_below"], "unstable", -1),
@@ -148,9 +143,9 @@ def test_caption_thresholds(cond2, loci):
         assert abs(re) < 0.1 * min(abs(before), abs(beyond)), (mode, re, before, beyond)
 
 
-def test_find_threshold_needs_a_sign_change(cond2):
+def test_find_threshold_needs_a_sign_change(b747_cond2):
     with pytest.raises(ValueError, match="same sign"):
-        find_threshold(lateral_builder(cond2, "Cl_beta"), "roll", -0.1, -0.5)
+        find_threshold(lateral_builder(b747_cond2, "Cl_beta"), "roll", -0.1, -0.5)
 
 
 # --- the fast path of batch_eigvals: LAPACK on a coarse subset + Aberth on the charpoly ----

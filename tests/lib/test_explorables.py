@@ -1,6 +1,6 @@
 """The Python side of the explorables (lib/smallpert/course/explorables.py): the precomputed grid,
 its stated interpolation error, deterministic output and bad input. The page's behaviour is
-tested in a browser by tests/test_explorables_browser.py."""
+tested in a browser by tests/book/test_explorables_browser.py."""
 
 from __future__ import annotations
 

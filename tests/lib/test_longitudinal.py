@@ -25,35 +25,35 @@ def close(printed, computed, slack=0.0, tol=None):
 
 
 @pytest.fixture(scope="module")
-def cond2(b747):
+def lon_model_cond2(b747):
     fc = b747.condition("2")
     d = longitudinal_derivatives(fc)
     A, B = longitudinal_matrices(d)
     return fc, d, A, B, modes_by_name(longitudinal_modes(A, fc.U0, fc.cbar))
 
 
-def test_derivatives_as_printed(cond2, printed_b747):
-    _, d, *_ = cond2
+def test_derivatives_as_printed(lon_model_cond2, printed_b747):
+    _, d, *_ = lon_model_cond2
     assert len(printed_b747["derivatives"]) == 10  # the ten of 16.196's table
     for key, text in printed_b747["derivatives"].items():
         close(text, getattr(d, key))
 
 
-def test_A_lon_16_196(cond2, printed_b747):
-    A = cond2[2]
+def test_A_lon_16_196(lon_model_cond2, printed_b747):
+    A = lon_model_cond2[2]
     assert np.shape(printed_b747["A_lon"]["rows"]) == A.shape == (4, 4)
     for i, row in enumerate(printed_b747["A_lon"]["rows"]):
         for j, text in enumerate(row):
             close(text, A[i, j], tol=5e-5)  # printed to four decimals: its "0" is 0.0000
 
 
-def test_characteristic_polynomial_16_198(cond2, printed_b747):
-    for text, c in zip(printed_b747["characteristic_polynomial"]["coefficients"], np.poly(cond2[2]), strict=True):
+def test_characteristic_polynomial_16_198(lon_model_cond2, printed_b747):
+    for text, c in zip(printed_b747["characteristic_polynomial"]["coefficients"], np.poly(lon_model_cond2[2]), strict=True):
         close(text, c)
 
 
-def test_eigenvalues_and_characteristics_16_199_to_16_204(cond2, printed_b747):
-    modes = cond2[4]
+def test_eigenvalues_and_characteristics_16_199_to_16_204(lon_model_cond2, printed_b747):
+    modes = lon_model_cond2[4]
     for name in ("short_period", "phugoid"):
         m = modes[name]
         sigma, omega = printed_b747["eigenvalues"][name]
@@ -64,8 +64,8 @@ def test_eigenvalues_and_characteristics_16_199_to_16_204(cond2, printed_b747):
             close(text, getattr(m, key))
 
 
-def test_scaled_eigenvectors_16_211(cond2, printed_b747):
-    fc, _, _, _, modes = cond2
+def test_scaled_eigenvectors_16_211(lon_model_cond2, printed_b747):
+    fc, _, _, _, modes = lon_model_cond2
     T = scaling_matrix_lon(fc.U0, fc.cbar)
     for name in ("short_period", "phugoid"):
         chi = normalized_eigenvector(modes[name].eigenvector, T)
@@ -76,8 +76,8 @@ def test_scaled_eigenvectors_16_211(cond2, printed_b747):
             close(im, chi[k].imag, slack=1.0)
 
 
-def test_tables_16_6_and_16_7(cond2, printed_b747):
-    fc, d, _, _, modes = cond2
+def test_tables_16_6_and_16_7(lon_model_cond2, printed_b747):
+    fc, d, _, _, modes = lon_model_cond2
     t6, t7 = printed_b747["table_16_6"], printed_b747["table_16_7"]
     for key, res in (("full_model", modes["short_period"]), ("short_period_approximation", approx.short_period(d)),
                      ("short_period_coarse", approx.short_period_coarse(d))):
@@ -105,8 +105,8 @@ def test_python_control_damp_agrees(b747):
                 assert m.zeta == pytest.approx(zeta[k], rel=1e-10)
 
 
-def test_similarity_16_210_keeps_eigenvalues(cond2):
-    fc, _, A, _, _ = cond2
+def test_similarity_16_210_keeps_eigenvalues(lon_model_cond2):
+    fc, _, A, _, _ = lon_model_cond2
     T = scaling_matrix_lon(fc.U0, fc.cbar)
     A_hat = T @ A @ np.linalg.inv(T)
     assert not np.allclose(A_hat, A)
@@ -124,8 +124,8 @@ def test_explicit_6_state_form_reduces_to_16_147b(b747):
         assert np.all(A6[:, 3] == 0) and np.all(A6[:, 4] == 0)
 
 
-def test_simplified_form_16_195_is_close_for_large_mu(cond2):
-    fc, d, A, _, modes = cond2
+def test_simplified_form_16_195_is_close_for_large_mu(lon_model_cond2):
+    fc, d, A, _, modes = lon_model_cond2
     As, _ = longitudinal_matrices(d, form="simplified")
     assert not np.allclose(As, A)
     # 16.194: |Z_wdot| << 1 and |Z_q| << U0, so the mode frequencies move by a few per cent
@@ -137,8 +137,8 @@ def test_simplified_form_16_195_is_close_for_large_mu(cond2):
     assert agrees("0.8816", modes["short_period"].omega_n)
 
 
-def test_thrust_laws_match_16_166(cond2):
-    fc, *_ = cond2
+def test_thrust_laws_match_16_166(lon_model_cond2):
+    fc, *_ = lon_model_cond2
     k = fc.qbar * fc.S / (fc.m * fc.U0)
     CD, CL, M0, CDM, tg = 0.102, 1.108, fc.mach, 0.0, math.tan(fc.gamma0)
     assert longitudinal_derivatives(fc, thrust_law="constant_thrust").Xu == pytest.approx(-k * (2 * CD + M0 * CDM))
@@ -146,8 +146,8 @@ def test_thrust_laws_match_16_166(cond2):
         -k * (3 * CD + CL * tg + M0 * CDM))
 
 
-def test_real_block_form_and_modal_response(cond2):
-    _, _, A, _, modes = cond2
+def test_real_block_form_and_modal_response(lon_model_cond2):
+    _, _, A, _, modes = lon_model_cond2
     P, J = real_block_form([modes["short_period"], modes["phugoid"]])
     assert np.allclose(P @ J @ np.linalg.inv(P), A, atol=1e-12)
     lam = modes["short_period"].eigenvalue
@@ -164,8 +164,8 @@ def test_degenerated_phugoid_condition_7(b747):
     assert not ph.stable and ph.t_double > 0 and ph.t_half is None and ph.period is None
 
 
-def test_six_state_modes_include_range_and_height(cond2):
-    fc, d, *_ = cond2
+def test_six_state_modes_include_range_and_height(lon_model_cond2):
+    fc, d, *_ = lon_model_cond2
     modes = modes_by_name(longitudinal_modes(longitudinal_matrices_6(d)[0], fc.U0, fc.cbar))
     assert set(modes) == {"short_period", "phugoid", "range", "height"}
     assert modes["range"].eigenvalues == (0.0,)
@@ -176,8 +176,8 @@ def test_six_state_modes_include_range_and_height(cond2):
             assert np.allclose(A6 @ v, lam * v, atol=1e-9)
 
 
-def test_static_margin_sweep_gives_unrecognised_structure(cond2):
-    fc, *_ = cond2
+def test_static_margin_sweep_gives_unrecognised_structure(lon_model_cond2):
+    fc, *_ = lon_model_cond2
     c = fc.with_static_margin(-0.0145)  # the "third oscillatory mode" of Figure 16.20
     A = longitudinal_matrices(longitudinal_derivatives(c))[0]
     with pytest.raises(ModeIdentificationError, match="third oscillatory"):
@@ -260,8 +260,8 @@ def test_coincident_pairs_are_refused_or_carry_one_eigenvalue(wn, zeta):
         assert m.eigenvalue == pytest.approx(lam, abs=1e-6)
 
 
-def test_phillips_as_damping_rates(cond2):
-    fc, _, _, _, modes = cond2
+def test_phillips_as_damping_rates(lon_model_cond2):
+    fc, _, _, _, modes = lon_model_cond2
     ph = approx.phillips_phugoid(fc)
     assert ph.omega_n == pytest.approx(modes["phugoid"].omega_n, rel=0.01)
     assert ph.zeta == pytest.approx(modes["phugoid"].zeta, rel=0.2)
@@ -276,8 +276,8 @@ def test_pure_pitching_step_starts_at_zero_and_settles():
     assert a[-1] == pytest.approx(2.0, rel=1e-6)
 
 
-def test_tail_volume_variant(cond2):
-    fc = cond2[0]
+def test_tail_volume_variant(lon_model_cond2):
+    fc = lon_model_cond2[0]
     same = fc.with_tail_volume(1.0)
     assert dict(same.coefficients) == pytest.approx(dict(fc.coefficients))
     big = fc.with_tail_volume(1.5)
@@ -287,7 +287,7 @@ def test_tail_volume_variant(cond2):
     assert big.coefficient("CL_alpha") > fc.coefficient("CL_alpha")
 
 
-def test_static_margin_variant(cond2):
-    fc = cond2[0]
+def test_static_margin_variant(lon_model_cond2):
+    fc = lon_model_cond2[0]
     half = fc.with_static_margin(0.11)
     assert half.coefficient("CM_alpha") == pytest.approx(-0.63) and half.static_margin == 0.11

@@ -7,7 +7,6 @@ import pytest
 from scipy.linalg import expm
 
 from smallpert.linear.analysis import lateral_analysis, longitudinal_analysis
-from smallpert.data import load_aircraft
 from smallpert.linear.derivatives import lateral_derivatives, longitudinal_derivatives
 from smallpert.linear.lti import (characteristic_polynomial, convolution_response, expm_modal, expm_real_block,
                            expm_series, resolvent_adjugate, series_remainder_bound, stability)
@@ -16,14 +15,9 @@ from smallpert.linear.modes import longitudinal_modes, modes_by_name, real_block
 
 
 @pytest.fixture(scope="module")
-def cond2():
-    return load_aircraft("b747").condition("2")
-
-
-@pytest.fixture(scope="module")
-def mats(cond2):
-    lon = longitudinal_analysis(cond2)
-    lat = lateral_analysis(cond2)
+def mats(b747_cond2):
+    lon = longitudinal_analysis(b747_cond2)
+    lat = lateral_analysis(b747_cond2)
     return {"lon": lon, "lat": lat}
 
 
@@ -62,7 +56,7 @@ def test_plain_series_fails_for_long_times(mats, axis):
     assert np.allclose(expm_series(A, 60.0, 14, squarings=12), ref, atol=1e-9)
 
 
-def test_convolution_equals_forced_response(cond2, mats):
+def test_convolution_equals_forced_response(b747_cond2, mats):
     import control
 
     d, A, B, _ = mats["lat"]
@@ -105,25 +99,25 @@ def test_real_block_form_of_one_pair(mats, axis, name):
     assert np.allclose(x, expect, atol=1e-12)
 
 
-def test_six_state_mode_structure(cond2):
-    A6lon, _ = longitudinal_matrices_6(longitudinal_derivatives(cond2))
-    names = [m.name for m in longitudinal_modes(A6lon, cond2.U0, cond2.cbar)]
+def test_six_state_mode_structure(b747_cond2):
+    A6lon, _ = longitudinal_matrices_6(longitudinal_derivatives(b747_cond2))
+    names = [m.name for m in longitudinal_modes(A6lon, b747_cond2.U0, b747_cond2.cbar)]
     assert names[-2:] == ["range", "height"]
     assert stability(A6lon) == "marginally stable"  # two zero roots, two eigenvectors
-    A6lat, _ = lateral_matrices_6(lateral_derivatives(cond2))
+    A6lat, _ = lateral_matrices_6(lateral_derivatives(b747_cond2))
     assert stability(A6lat) == "unstable"  # zero roots in a Jordan block: y_E ~ U0 psi0 t
-    A4lat = lateral_analysis(cond2)[1]
+    A4lat = lateral_analysis(b747_cond2)[1]
     assert stability(A4lat) == "asymptotically stable"
     # the heading perturbation alone: crossrange grows linearly
     x = expm(A6lat * 10.0) @ np.array([0, 0, 0, 0, 0, 0.01])
-    assert x[3] == pytest.approx(cond2.U0 * 0.01 * 10.0)
+    assert x[3] == pytest.approx(b747_cond2.U0 * 0.01 * 10.0)
 
 
-def test_stability_classes_by_moving_the_cg(cond2):
-    cma0, sm0 = cond2.coefficient("CM_alpha"), cond2.static_margin
+def test_stability_classes_by_moving_the_cg(b747_cond2):
+    cma0, sm0 = b747_cond2.coefficient("CM_alpha"), b747_cond2.static_margin
     out = {}
     for sm in (0.22, 0.0, -0.0145):
-        fc = cond2.with_coefficients(CM_alpha=cma0 * sm / sm0)
+        fc = b747_cond2.with_coefficients(CM_alpha=cma0 * sm / sm0)
         out[sm] = stability(longitudinal_matrices(longitudinal_derivatives(fc))[0])
     assert out == {0.22: "asymptotically stable", 0.0: "marginally stable", -0.0145: "unstable"}
 
