@@ -32,7 +32,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "book" / "_build" / "student-pack"
-# library modules that compute references (instructor side; issue 20 moves them out of smallpert.course.homework)
+# modules that compute reference answers (instructor side: tools/homework_reference.py); any of
+# these names under lib/ is refused, should one ever be written there
 REFERENCE_MODULES = ("homework_reference.py", "reference.py", "_reference.py", "homework_refs.py")
 FORBIDDEN_PATHS = re.compile(r"(^|/)(solutions?|autograder|tests|tools|\.git|\.ci)(/|$)|(^|/)chapters/homework(/|$)")
 FORBIDDEN_TEXT = ("### BEGIN SOLUTION", "### END SOLUTION", "### BEGIN HIDDEN TESTS", "release_fingerprint")
@@ -79,8 +80,7 @@ def members() -> list[tuple[str, Path]]:
     add_tree(ROOT / "data", "data")
     add_tree(ROOT / "book" / "homework" / "student", "homework", "*.ipynb")
     add_tree(ROOT / "book" / "homework" / "checks", "homework/checks")
-    student_env = ROOT / "environment-student.txt"
-    out.append(("environment.txt", student_env if student_env.is_file() else ROOT / "environment.txt"))
+    out.append(("environment.txt", ROOT / "environment.txt"))  # the student's environment (dev tools apart)
     for name in ("matplotlibrc", "jupytext.toml"):
         if (ROOT / name).is_file():
             out.append((name, ROOT / name))
@@ -114,11 +114,6 @@ def main(argv=None) -> int:
         print("student-pack: refusing to build, instructors' material would ship:\n  " + "\n  ".join(problems),
               file=sys.stderr)
         return 2
-    lib_hw = ROOT / "lib" / "smallpert" / "homework.py"
-    if lib_hw.is_file() and re.search(r"^def reference\(", lib_hw.read_text(), re.M):
-        print("student-pack: WARNING: lib/smallpert/course/homework.py still defines reference() (the self-checks "
-              "compute references in the student's kernel until issue 20's split is merged); it ships",
-              file=sys.stderr)
     out = args.out
     if out.exists():
         shutil.rmtree(out)
@@ -134,7 +129,7 @@ def main(argv=None) -> int:
             info.size, info.mtime, info.mode, info.uid, info.gid = len(files[name]), mtime, 0o644, 0, 0
             tar.addfile(info, io.BytesIO(files[name]))
     tgz = out.with_name(out.name + ".tar.gz")
-    with open(tgz, "wb") as fh, gzip.GzipFile(fileobj=fh, mode="wb", mtime=mtime, filename="") as gz:
+    with open(tgz, "wb") as fh, gzip.GzipFile(fileobj=fh, mode="wb", mtime=mtime, filename="", compresslevel=6) as gz:
         gz.write(buf.getvalue())
     size = sum(len(d) for d in files.values())
     print(f"student-pack: {len(files)} files, {size / 1e6:.1f} MB in {out}, {tgz.stat().st_size / 1e6:.1f} MB "

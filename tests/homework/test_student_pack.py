@@ -65,21 +65,14 @@ def solution_lines() -> set[str]:
 
 
 def test_no_solution_code(pack):
-    import smallpert.course.homework as h
-
     lines = solution_lines()
     assert len(lines) > 20  # the masters have solutions to look for
-    # until issue 20's split, the library's homework module computes the references itself
-    skip = {"lib/smallpert/course/homework.py"} if hasattr(h, "reference") else set()
-    found = [(name, line) for line in lines for name, t in pack["text"].items() if line in t and name not in skip]
+    found = [(name, line) for line in lines for name, t in pack["text"].items() if line in t]
     assert found == []
 
 
 def reference_module():
-    try:
-        return importlib.import_module("homework_reference")  # tools/ (issue 20's split)
-    except ImportError:
-        return importlib.import_module("smallpert.course.homework")
+    return importlib.import_module("homework_reference")  # tools/, the instructors' side
 
 
 def numbers(obj):
@@ -110,9 +103,19 @@ def references():
     return values
 
 
+# A written number lies inside one run of these characters: searching the distinct runs, once
+# each, finds what searching the whole text would, at a fraction of the cost (the book's text is
+# tens of megabytes, the distinct numbers in it a few)
+_NUMBER_RUN = re.compile(r"[0-9][0-9.eE+-]*")
+
+
 def hits(pack, values, book: bool):
-    texts = "\n".join(t for k, t in pack["text"].items() if k.startswith("book/") == book)
-    return sorted(v for v in values if repr(v) in texts or f"{v:.8g}" in texts)
+    runs = set()
+    for k, t in pack["text"].items():
+        if k.startswith("book/") == book:
+            runs.update(_NUMBER_RUN.findall(t))
+    runs = "\n".join(sorted(runs))
+    return sorted(v for v in values if repr(abs(v)) in runs or f"{abs(v):.8g}" in runs)
 
 
 def test_no_reference_value_outside_the_book(pack, references):
@@ -128,6 +131,17 @@ def test_no_reference_value_in_the_book(pack, references):
     assert hits(pack, references, book=True) == []
 
 
+def test_the_search_finds_a_planted_value():
+    """The number search can fail: a value written in a table, an SVG or a JSON list is found,
+    whatever its sign or its neighbours; a nearby number is not."""
+    v = -0.123456789012
+    fake = {"text": {"book/a.html": "<td>x</td><td>0.123456789012</td>", "book/b.json": "[1.5,-0.12345679]",
+                     "lib/c.py": "z = 0.1234"}}
+    assert hits(fake, {v}, book=True) == [v]
+    assert hits(fake, {v}, book=False) == []
+    assert hits({"text": {"book/a.svg": 'd="M 0.12345 1"'}}, {v}, book=True) == []
+
+
 def test_check_catches_a_planted_solution():
     """The build's own check can fail: a solution notebook or a master slipped in is refused."""
     import student_pack
@@ -141,7 +155,5 @@ def test_check_catches_a_planted_solution():
 def test_no_module_computes_references(pack):
     import smallpert.course.homework as h
 
-    if hasattr(h, "reference"):
-        pytest.skip("smallpert.course.homework still defines reference(): issue 20's split (homework helper) moves it "
-                    "to tools/homework_reference.py; until then the pack ships it")
+    assert not hasattr(h, "reference")
     assert not re.search(r"^def reference\(", pack["text"]["lib/smallpert/course/homework.py"], re.M)
