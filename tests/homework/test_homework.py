@@ -538,7 +538,10 @@ def test_hw16_2_reference_against_the_library_derivation():
     syms = {str(s): s for e in [*lin, *dG] for s in e.free_symbols}
     grads = []  # per equation: d(acceleration)/d(perturbation), 16.21 with Delta F_G from 16.28
     for i in range(3):
-        acc = sp.solve(lin[i].subs(syms[f"\\Delta {'XYZ'[i]}_G"], dG[i]), syms[f"\\dot{{{'uvw'[i]}}}"])[0]
+        eq = lin[i].subs(syms[f"\\Delta {'XYZ'[i]}_G"], dG[i])
+        expr, rate = eq.lhs - eq.rhs if isinstance(eq, sp.Eq) else eq, syms[f"\\dot{{{'uvw'[i]}}}"]
+        assert sp.diff(expr, rate, 2) == 0  # linear in the rate: solved in closed form (sp.solve takes 9 s)
+        acc = -expr.subs(rate, 0) / sp.diff(expr, rate)
         grads.append([sp.diff(acc, x) for x in pert])
     for k in range(1, N_VARIANTS + 1):
         v = homework.variant("hw16-2", index=k)
