@@ -449,3 +449,76 @@ def _ref_hw16_8(v):
 _REFERENCES.update({"hw16-8": _ref_hw16_8, "hw16-2": _ref_hw16_2, "hw16-3": _ref_hw16_3, "hw16-6": _ref_hw16_6, "hw16-9": _ref_hw16_9})
 MC_RIGHT.update({("hw16-8", "mc_dihedral"): 0, ("hw16-2", "mc_products"): 0, ("hw16-3", "mc_tail_arm"): 0, ("hw16-6", "mc_routh"): 0,
                  ("hw16-9", "mc_washout"): 1})
+
+
+# --- hw16-4 and hw16-5 -------------------------------------------------------------------------
+
+def hw16_4_trim_thrust(fc):
+    """T0 = qbar S C_T|0 with C_T|0 = C_D + C_L tan(Gamma0) (16.75 with 16.164): along the
+    velocity the thrust balances the drag and the weight's component along the path."""
+    return fc.qbar * fc.S * (fc.coefficient("CD") + fc.coefficient("CL") * math.tan(fc.gamma0))
+
+
+def _ref_hw16_4(v):
+    """Hand formulas: T = T0 (V/U0)^n has eta = n - 2 and C_Tu|0 = eta C_T|0 (16.77b, 16.79), so
+    the speed term of 16.81 is (eta + 2) C_T|0 qbar S / U0 = n T0 / U0; the jet T = mdot (Ve - V)
+    has n = -V/(Ve - V); X_dT = qbar S C_T|0 / (m delta_T0) (16.78 with C_T,Fix = 0). The
+    phugoid of A_LON with the jet's speed term added to X_u, picked by its eigenvector."""
+    from smallpert.linear.modes import longitudinal_modes, modes_by_name
+
+    fc = flight_condition(v)
+    T0 = hw16_4_trim_thrust(fc)
+    n = -fc.U0 / (v["Ve"] - fc.U0)
+    xu = lambda n_: n_ * T0 / (fc.m * fc.U0)  # noqa: E731
+    _, A, _, mb = _lon(fc)
+    A2 = A.copy()
+    A2[0, 0] += xu(n)
+    mb2 = modes_by_name(longitudinal_modes(A2, fc.U0, fc.cbar))
+    if "phugoid" not in mb2:
+        raise RuntimeError(f"hw16-4 variant {v['index']}: the phugoid with the lapse is not oscillatory")
+    r = dict(T0=T0, n_jet=n, Xu_T_power=xu(-1.0), Xu_T_jet=xu(n), XdT=T0 / (fc.m * v["throttle"]),
+             zeta_ph_jet=mb2["phugoid"].zeta)
+    wrong = dict(n_jet={"lapse_sign": -n}, Xu_T_power={"no_qbar_term": xu(-1.0 - 2.0)},
+                 Xu_T_jet={"no_qbar_term": xu(n - 2.0), "lapse_sign": xu(-n)}, XdT={"no_setting": T0 / fc.m},
+                 zeta_ph_jet={"constant_thrust": mb["phugoid"].zeta, "other_mode": mb2["short_period"].zeta})
+    return r, wrong
+
+
+def hw16_5_inertias(fc):
+    return fc.Ixx, fc.Iyy, fc.Izz, fc.Ixz
+
+
+def _ref_hw16_5(v):
+    """Hand formulas: the inverse of [M_LON] (16.91a, hatted, state u, w, q, theta) is the
+    identity but for its w column (0, 1/(1 - Z_wdot), M_wdot/(1 - Z_wdot), 0) (16.91c); the
+    terms of 16.26 that carry a steady roll rate P0 (Q0 = R0 = 0): I_yy q_dot gets
+    -2 I_xz P0 p - (I_xx - I_zz) P0 r, the roll and yaw equations +I_xz P0 q and
+    (I_xx - I_yy) P0 q, solved for (p_dot, r_dot) with the inertia matrix of 16.91b."""
+    from smallpert.linear.derivatives import longitudinal_derivatives
+
+    fc = flight_condition(v)
+    d = longitudinal_derivatives(fc)
+
+    def inverse(zd, md):
+        M = np.eye(4)
+        M[1, 1], M[2, 1] = 1.0 / (1.0 - zd), md / (1.0 - zd)
+        return M
+
+    Minv = inverse(d.Zwdot, d.Mwdot)
+    no_factor = Minv.copy()
+    no_factor[2, 1] = d.Mwdot
+    Ixx, Iyy, Izz, Ixz = hw16_5_inertias(fc)
+    P0 = math.radians(v["P0_deg_s"])
+    c_pitch = np.array([-2 * Ixz * P0 / Iyy, (Izz - Ixx) * P0 / Iyy])
+    rhs = np.array([Ixz * P0, (Ixx - Iyy) * P0])
+    c_lat = np.linalg.solve(np.array([[Ixx, -Ixz], [-Ixz, Izz]]), rhs)
+    k = 180 / math.pi
+    r = dict(Minv_lon=Minv, c_pitch=c_pitch, c_lat=c_lat)
+    wrong = dict(Minv_lon={"no_factor": no_factor, "mass_sign": inverse(-d.Zwdot, -d.Mwdot)},
+                 c_pitch={"half_p2": c_pitch * np.array([0.5, 1.0]), "degrees": c_pitch * k},
+                 c_lat={"no_inertia_coupling": rhs / np.array([Ixx, Izz]), "degrees": c_lat * k})
+    return r, wrong
+
+
+_REFERENCES.update({"hw16-4": _ref_hw16_4, "hw16-5": _ref_hw16_5})
+MC_RIGHT.update({("hw16-4", "mc_lapse"): 0, ("hw16-5", "mc_mirror"): 0})

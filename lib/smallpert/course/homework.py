@@ -889,3 +889,99 @@ MC.update({
                     "because without the filter the spiral root turns oscillatory and the closed loop loses "
                     "its spiral mode altogether")),
 })
+
+
+# --- hw16-4 (16.4, the thrust's speed and throttle derivatives) and hw16-5 (16.5, the separation
+# and a steady roll rate's coupling): appended as a block like the one above.
+
+HW_EXERCISES = HW_EXERCISES + ("hw16-4", "hw16-5")
+EXERCISES = EXERCISES + ("hw16-4", "hw16-5")
+
+SOURCE.update({
+    # 16.4.3: the chapter's turbofan example: the B747 on the approach (condition 2), a jet
+    # velocity of 300 m/s; a throttle setting of 0.6
+    "hw16-4": dict(aircraft="b747", condition="2", weight=1.0, speed=1.0, Ve=300.0, throttle=0.6),
+    # 16.5: condition 2, and a steady roll rate of 10 deg/s for the coupling of 16.26
+    "hw16-5": dict(aircraft="b747", condition="2", weight=1.0, speed=1.0, P0_deg_s=10.0),
+})
+
+
+def _draw_hw16_4(rng, k, v):
+    # a B747 condition with an oscillatory phugoid at a weight and speed; the turbofan's jet
+    # velocity as 2.2-5 times the flight speed (so V < Ve/2: between constant thrust and
+    # constant power, 16.4.3), in m/s; the throttle setting at trim
+    from ..data import load_aircraft
+
+    v = _weight_and_speed(rng, v)
+    c = _OSC[(k - 1) % 4]
+    U0 = load_aircraft(v["aircraft"]).condition(c).U0 * v["speed"]
+    v.update(condition=c, Ve=round(rng.uniform(2.2, 5.0) * U0, 1), throttle=round(rng.uniform(0.35, 0.90), 3))
+    return v
+
+
+def _draw_hw16_5(rng, k, v):
+    # every B747 condition in turn at a weight (mass and inertias scale); a steady roll rate,
+    # either way, 3-15 deg/s
+    v = _weight_and_speed(rng, v)
+    v.update(condition=("2", "5", "7", "9", "10")[(k - 1) % 5],
+             P0_deg_s=round(rng.uniform(3.0, 15.0), 2) * rng.choice((-1, 1)))
+    return v
+
+
+_DRAW_HW.update({"hw16-4": _draw_hw16_4, "hw16-5": _draw_hw16_5})
+
+ANSWERS.update({
+    "hw16-4": {"T0": _a(rtol=1e-4, unit="N"),
+               "n_jet": _a(rtol=1e-4, mistakes=("lapse_sign",)),
+               "Xu_T_power": _a(rtol=1e-4, unit="1/s", mistakes=("no_qbar_term",)),
+               "Xu_T_jet": _a(rtol=1e-4, unit="1/s", mistakes=("no_qbar_term", "lapse_sign")),
+               "XdT": _a(rtol=1e-4, unit="m/s^2", mistakes=("no_setting",)),
+               "zeta_ph_jet": _a(rtol=1e-3, mistakes=("constant_thrust", "other_mode")),
+               "mc_lapse": _mc("a", "b", "c", "d")},
+    "hw16-5": {"Minv_lon": _a((4, 4), 1e-5, 1e-9, mistakes=("no_factor", "mass_sign")),
+               "c_pitch": _a((2,), 1e-4, 1e-9, "1/s", mistakes=("half_p2", "degrees")),
+               "c_lat": _a((2,), 1e-4, 1e-9, "1/s", mistakes=("no_inertia_coupling", "degrees")),
+               "mc_mirror": _mc("a", "b", "c", "d")},
+})
+
+HINTS.update({
+    "lapse_sign": "the sign: the jet's thrust falls as the flight speed grows (the ram drag grows), so its "
+                  "local exponent is negative.",
+    "no_qbar_term": "only the change of the thrust coefficient is here: in 16.81 the dynamic pressure "
+                    "changes with the speed too, and that term belongs to Delta T as well.",
+    "no_setting": "the throttle derivative of 16.78 is C_T|0 divided by the trim setting delta_T0 (with "
+                  "C_T,Fix = 0): the trim thrust belongs to the setting delta_T0, not to full throttle.",
+    "constant_thrust": "this is the phugoid of the data's constant-thrust model: your engine's speed term "
+                       "has to be in X_u first.",
+    "no_factor": "the q row: the pitch equation's M_wdot w_dot term is replaced with the heave equation, "
+                 "which carries the factor 1/(1 - Z_wdot) too.",
+    "mass_sign": "a sign in the w column: Z_wdot w_dot and M_wdot w_dot move from the right-hand side to "
+                 "the left, so they change sign in [M_LON].",
+    "half_p2": "half of the p term: the product of inertia multiplies P^2 - R^2, whose derivative with "
+               "respect to P at P0 is 2 P0.",
+    "no_inertia_coupling": "the roll and yaw equations are coupled through I_xz (both have p_dot and r_dot): "
+                           "solve the 2x2 system for p_dot and r_dot instead of dividing by I_xx and I_zz.",
+})
+
+MC.update({
+    "mc_lapse": ("A turbofan's thrust falls a little as the aircraft speeds up (n < 0). Compared with a "
+                 "constant-thrust engine of the same trim thrust, what does that do to the phugoid, and why?",
+                 ("better damped: X_u is more negative, since more speed also means less thrust, which "
+                  "helps the drag slow the aircraft down",
+                  "less damped: the falling thrust coefficient C_T lowers the drag coefficient as well, so "
+                  "speed changes meet less resistance",
+                  "no change: the thrust is a control input, so only the throttle setting enters the "
+                  "linear model and the speed never does",
+                  "it becomes two real roots at once, because any thrust lapse at all makes |X_u| larger "
+                  "than the phugoid's frequency")),
+    "mc_mirror": ("At a symmetric, wings-level reference, why are X_v, Z_v and M_v zero (to first order the "
+                  "longitudinal forces and moment do not depend on the sideslip)?",
+                  ("mirror symmetry: sideslips of +v and -v give the same X, Z and M, so these are even "
+                   "in v, with zero slope at v = 0",
+                   "because v is always much smaller than u in flight, so every term that contains it is of "
+                   "second order and is dropped",
+                   "because the side force acts through the centre of gravity and so changes neither the "
+                   "lift nor the pitching moment",
+                   "because stability axes are chosen with zero sideslip at the reference, so nothing in "
+                   "these axes can depend on v")),
+})
