@@ -947,9 +947,9 @@ ANSWERS.update({
 HINTS.update({
     "lapse_sign": "the sign: the jet's thrust falls as the flight speed grows (the ram drag grows), so its "
                   "local exponent is negative.",
-    "no_qbar_term": "only the change of the thrust coefficient is here: in 16.81 the dynamic pressure "
-                    "changes with the speed too, and that term belongs to Delta T as well.",
-    "no_setting": "the throttle derivative of 16.78 is C_T|0 divided by the trim setting delta_T0 (with "
+    "no_qbar_term": "only the change of the thrust coefficient is here: the dynamic pressure changes with "
+                    "the speed too, and that term belongs to the thrust perturbation Delta T as well.",
+    "no_setting": "the throttle's control derivative is C_T|0 divided by the trim setting delta_T0 (with "
                   "C_T,Fix = 0): the trim thrust belongs to the setting delta_T0, not to full throttle.",
     "constant_thrust": "this is the phugoid of the data's constant-thrust model: your engine's speed term "
                        "has to be in X_u first.",
