@@ -11,11 +11,14 @@ parts:
       - file: notebooks/16-5-separation
       - file: notebooks/16-6-modes-and-stability
       - file: notebooks/16-7-longitudinal-dynamics
+      - file: notebooks/16-7-4-longitudinal-modes
       - file: notebooks/16-7-5-longitudinal-approximations
       - file: notebooks/16-8-lateral-directional-dynamics
+      - file: notebooks/16-8-3-lateral-derivatives-modes
       - file: notebooks/16-8-5-lateral-approximations
       - file: notebooks/16-9-flying-qualities
       - file: notebooks/16-9-5-flying-qualities-augmentation
+      - file: notebooks/16-exercises-5-8
       - file: notebooks/16-exercises
       - file: notebooks/data-and-sources
   - caption: "For instructors: derivations checked, validation, errata"

@@ -38,7 +38,7 @@ INSTRUCTOR_PAGES = {"16-7a-stability-derivatives", "16-7b-other-aircraft", "16-8
 ALT_EXEMPT: set[str] = set()
 IDENTIFIER_EXEMPT = {"16-9-flying-qualities", "data-and-sources"}
 EQREF_EXEMPT = {"16-3-aerodynamic-actions", "16-5-separation", "16-6-modes-and-stability",
-                "16-8-lateral-directional-dynamics", "16-9-flying-qualities", "16-exercises"}
+                "16-9-flying-qualities"}
 STRICT = os.environ.get("SMALLPERT_A11Y_STRICT") == "1"
 
 # axe-core 4.x on the page, WCAG 2.1 A and AA rules only; violations with a few targets each.
@@ -71,7 +71,8 @@ async (tags) => {
 # image's path or file name (myst-nb's default) is none. Table cells: a word with an
 # underscore (short_period, Cl_beta) outside code and typeset math is a program identifier.
 # Numbers "16.x" in prose (not code, math, headings, tables, Source-note asides, or a
-# caption's own number), with the kind of target their wording names.
+# caption's own number: Figure 16.x, Figure Ex 16.x, Drawing 16.x-k), with the kind of target
+# their wording names.
 CONTENT = r"""
 () => {
   const main = document.querySelector("main") || document.body;
@@ -94,6 +95,8 @@ CONTENT = r"""
   const NUM = /16\.\d+[A-Za-z]?(?:\.\d+)?/g;
   const KIND = /(Sections?|Tables?|Figures?|Figs?\.|Exercises?|[Cc]hapters?)\s*(?:16\.\d+[A-Za-z]?(?:\.\d+)?\s*(?:,|and|to|-|–|—)\s*)*$/;
   const SKIP = NOT_TEXT + ", h1, h2, h3, h4, h5, h6, table, .source-note, nav, .headerlink";
+  // a caption's own number: "Figure 16.15.", "Figure Ex 16.8.", "Drawing 16.8-1." (16.8 there is no equation)
+  const OWN = /^(?:Figure|Drawing)(?: Ex)? (16\.\d+[A-Za-z]?(?:\.\d+)?)/;
   const numbers = [];
   const w = document.createTreeWalker(main, NodeFilter.SHOW_TEXT);
   for (let n = w.nextNode(); n; n = w.nextNode()) {
@@ -103,7 +106,8 @@ CONTENT = r"""
     const cap = el.closest("figcaption");
     for (const m of t.matchAll(NUM)) {
       const before = t.slice(0, m.index);
-      if (cap && cap.textContent.trimStart().startsWith("Figure " + m[0])) continue;
+      const own = cap && cap.textContent.trimStart().match(OWN);
+      if (own && own[1] === m[0]) continue;
       const k = before.match(KIND);
       numbers.push({kind: k ? k[1] : "", number: m[0], linked: !!el.closest("a"),
                     context: t.slice(Math.max(0, m.index - 40), m.index + m[0].length + 10).trim()});

@@ -20,11 +20,10 @@ ROOT = Path(__file__).resolve().parents[1]
 SITE = ROOT / "book" / "_build" / "site" / "_build" / "html"
 TOC = ROOT / "book" / "_toc.yml"
 PROSE_LIMIT = 3000  # words of prose on one page: about one sitting (issue 19, section 5)
-# Pages still over the limit, each with the count it may not exceed: the drawings' paragraphs
-# and the key points and questions came after the split of 16.7 and 16.8. Splitting them
-# again is open work (issue 19); a page here must not grow, and leaves the list once it fits.
-OVER_LIMIT = {"notebooks/16-7-longitudinal-dynamics": 3750, "notebooks/16-8-lateral-directional-dynamics": 4050,
-              "notebooks/16-exercises": 3650}
+# Pages still over the limit, each with the count it may not exceed (a page here must not
+# grow, and leaves the list once it fits). None since 16.7, 16.8 and the exercises were split
+# again (issue 19).
+OVER_LIMIT: dict[str, int] = {}
 
 # A mention of the book this pack is made from, or of its printed values and listings.
 SOURCE_WORDS = re.compile(r"\b(the source|source's|the print\b|as printed|printed (value|number|table|"
