@@ -18,8 +18,8 @@ parts:
       - file: notebooks/16-8-5-lateral-approximations
       - file: notebooks/16-9-flying-qualities
       - file: notebooks/16-9-5-flying-qualities-augmentation
+      - file: notebooks/16-exercises-1-4
       - file: notebooks/16-exercises-5-8
-      - file: notebooks/16-exercises
       - file: notebooks/data-and-sources
   - caption: "For instructors: derivations checked, validation, errata"
     chapters:
