@@ -402,6 +402,33 @@ def test_release_has_no_solutions():
         assert "= ..." in text and re.search(r"check(\.\w+)?\(", text)
 
 
+def _mc_questions():
+    """(exercise, name, options, index of the right option) of every multiple choice."""
+    return [(ex, name, homework.mc_text(ex, name)[1], ref.MC_RIGHT[ex, name])
+            for ex in EXERCISES for name, s in ANSWERS[ex].items() if s.choices]
+
+
+def test_multiple_choice_length_is_no_giveaway():
+    """The right option is not the one to pick by its length: it is the strictly longest
+    (or the strictly shortest) in at most a third of the questions, never more than 15 %
+    longer than the longest wrong option, and no exercise's right options are all the longest."""
+    qs = _mc_questions()
+    assert len(qs) >= len(EXERCISES)  # every exercise has one
+    longest, shortest, by_ex = [], [], {}
+    for ex, name, opts, i in qs:
+        n = [len(o) for o in opts]
+        wrong = n[:i] + n[i + 1:]
+        assert n[i] <= 1.15 * max(wrong), (ex, name, n, i)
+        if n[i] > max(wrong):
+            longest.append((ex, name))
+        if n[i] < min(wrong):
+            shortest.append((ex, name))
+        by_ex.setdefault(ex, []).append(n[i] > max(wrong))
+    assert len(longest) <= len(qs) / 3, longest
+    assert len(shortest) <= len(qs) / 3, shortest
+    assert not [ex for ex, flags in by_ex.items() if len(flags) > 1 and all(flags)]
+
+
 def test_failed_check_in_a_real_kernel_is_one_message_and_run_all_goes_on():
     """The release run in a kernel (nbclient, as JupyterLab's Run All): every failing check
     shows its message alone, no traceback into the library, and the cells after it run."""

@@ -293,55 +293,80 @@ HINTS = {
 MC = {
     "mc_cg": ("Moving the centre of gravity aft (a smaller static margin): what happens to the short period, "
               "and why?",
-              ("its damping ratio changes sign at once, because M_q changes sign with the static margin",
-               "nothing: the eigenvalues depend on the mass and the inertia only",
-               "its frequency falls, because omega_n^2 is close to -M_w U0 and M_w is proportional to the "
-               "static margin, while the damping terms (Z_w, M_q, M_wdot) stay nearly the same",
-               "its period halves, because the phugoid takes over the incidence")),
+              ("its damping ratio turns negative at once: the pitch damping M_q is proportional to the static "
+               "margin and changes sign with it",
+               "nothing changes: its eigenvalues depend on the mass, the inertia and the speed, and the CG "
+               "position enters none of the derivatives",
+               "its frequency falls: omega_n^2 is close to -M_w U0, and M_w shrinks with the static margin "
+               "while Z_w, M_q and M_wdot hardly change",
+               "its period halves: with less static stability the phugoid takes over the incidence, and what is "
+               "left of the pitch motion runs twice as fast")),
     "mc_speed": ("Why does the short period barely change the speed?",
-                 ("because the thrust law holds the speed constant",
-                  "because it is far faster than drag and gravity can change the speed: the u component of "
-                  "its eigenvector is small beside the w and q components",
-                  "because u is not a state of the longitudinal model",
-                  "because the phugoid takes every speed change, by the definition of an eigenvector")),
+                 ("because the thrust law of the model holds the speed constant at every instant, so the u row "
+                  "of A_lon has no w or q terms",
+                  "because it is far faster than drag and gravity can change the speed: the u of its "
+                  "eigenvector is small beside w and q",
+                  "because u is not a state of the longitudinal model: the short period lives on w and q "
+                  "alone, and u belongs to the phugoid",
+                  "because the phugoid takes every speed change by definition: the eigenvectors of two modes "
+                  "never share a state variable")),
     "mc_doublet": ("Why does a doublet excite the short period much more than the phugoid?",
-                   ("because the phugoid is unstable and hides the response",
-                    "because the elevator acts on the pitching moment only, which the phugoid does not feel",
-                    "because a doublet is too short to move the aircraft at all",
-                    "because its two opposite halves cancel at low frequency: it carries little energy at "
-                    "the phugoid's frequency and much at the short period's")),
+                   ("because the phugoid is unstable in this condition, and its slow growth hides the part of "
+                    "the response the doublet excites",
+                    "because the elevator acts on the pitching moment only, and the phugoid, a trade of speed "
+                    "and height, does not feel a pitching moment",
+                    "because a doublet lasts a few seconds only, far too short to move the speed or the height "
+                    "of an aircraft, whatever mode it meets",
+                    "because its two opposite halves cancel at low frequency: it has little energy at the "
+                    "phugoid's frequency, much at the short period's")),
     "mc_margin": ("A larger |C_M_alpha| (the CG further forward): what happens to the short period?",
-                  ("omega_n rises (omega_n^2 is close to -M_w U0) and zeta falls, since 2 zeta omega_n "
-                   "(Z_w + M_q + M_wdot U0) does not change",
-                   "omega_n falls and zeta rises",
-                   "only the phugoid changes",
-                   "it becomes two real roots")),
+                  ("omega_n rises (omega_n^2 is close to -M_w U0) and zeta falls, since 2 zeta omega_n = "
+                   "-(Z_w + M_q + M_wdot U0) stays the same",
+                   "omega_n falls and zeta rises, since a stiffer pitch spring slows the oscillation while "
+                   "the damping terms Z_w, M_q and M_wdot stay the same",
+                   "only the phugoid changes: C_M_alpha enters the speed equations through the trim, and the "
+                   "short period depends on M_q alone",
+                   "it becomes two real roots: a larger |C_M_alpha| damps the pitch motion until the "
+                   "discriminant of its quadratic turns positive")),
     "mc_linear": ("Why does the gap between the nonlinear and the linear responses grow faster than the "
                   "amplitude of the manoeuvre?",
-                  ("because the integrator's error grows with the amplitude",
-                   "because the linear model has no gravity term",
-                   "because the terms the linearization drops are of second order in the perturbations: "
-                   "they grow like the square of the amplitude, the response like the amplitude",
-                   "because the density changes with altitude in the linear model")),
+                  ("because the integrator's error grows with the amplitude: a larger elevator step makes the "
+                   "solver take larger, less accurate steps",
+                   "because the linear model has no gravity term, and the weight's share of the motion grows "
+                   "with the height the manoeuvre changes",
+                   "because the terms the linearization drops are of second order: they grow as the square of "
+                   "the amplitude, the response as the amplitude",
+                   "because the density changes with altitude in the linear model, while the nonlinear one "
+                   "flies in an atmosphere of constant density")),
     "mc_energy": ("What does Lanchester's phugoid assume?",
-                  ("constant speed and a varying incidence",
-                   "constant total energy and constant incidence: speed is traded for height with no drag",
-                   "constant altitude and a varying thrust",
-                   "zero lift during the oscillation")),
+                  ("constant speed and a varying incidence: the lift follows the angle of attack, and the path "
+                   "oscillates",
+                   "constant total energy and constant incidence: no drag, so speed is traded for height and "
+                   "back",
+                   "constant altitude and a varying thrust: the engines trade speed for drag, the lift held "
+                   "equal to the weight",
+                   "zero lift during the oscillation: the aircraft coasts on a ballistic arc, and gravity alone "
+                   "sets the period")),
     "mc_spiral": ("Why is the roll mode a single real root?",
-                  ("because the rolling moment due to roll rate (L_p) opposes p while nothing restores phi: "
-                   "p obeys a first-order lag",
-                   "because the Dutch roll takes every oscillation of the lateral motion",
-                   "because the ailerons are held fixed",
-                   "because the spiral and the roll roots are always complex conjugates")),
+                  ("because the rolling moment due to roll rate (L_p) opposes p while nothing restores phi: p "
+                   "obeys a first-order lag",
+                   "because the Dutch roll takes every oscillation of the lateral motion, so the two roots left "
+                   "over must both be real",
+                   "because the ailerons are held fixed during the motion, and a fixed control surface cannot "
+                   "make an oscillating rolling moment",
+                   "because the roll and the spiral roots form one pair, and the weathercock stability N_beta "
+                   "cancels its imaginary part")),
 }
 MC["mc_speed_6"] = ("The two-state approximation 16.217 drops u. Why is that a fair approximation of the short "
                     "period?",
-                    ("because u is zero in every flight condition",
-                     "because the thrust is constant",
-                     "because the phugoid is unstable",
-                     "because the speed hardly changes during the short period (the u component of its "
-                     "eigenvector is small), so the u terms contribute little to its roots"))
+                    ("because u is zero in every flight condition: the thrust holds the reference speed U0, so "
+                     "the perturbation u never starts",
+                     "because the thrust is held constant, and with constant thrust the X equation decouples "
+                     "exactly from the Z and M equations",
+                     "because the phugoid is unstable, so the u part of the motion grows away on its own and "
+                     "leaves the short period's roots alone",
+                     "because the speed hardly changes during the short period (a small u in its "
+                     "eigenvector), so the u terms add little to its roots"))
 
 
 def mc_text(exercise: str, name: str):
@@ -849,43 +874,46 @@ HINTS.update({
 MC.update({
     "mc_dihedral": ("Reducing the dihedral effect (L'_beta less negative), the other derivatives fixed: what "
                     "happens to the spiral mode, and why?",
-                    ("it becomes less stable: in the turn the spiral starts, the sideslip towards the low wing "
-                     "rolls the wings level through L'_beta, and less of it levels them less",
+                    ("it becomes less stable: the sideslip towards the low wing rolls the wings level through "
+                     "L'_beta, and less of it levels them less",
                      "it becomes more stable: less dihedral means less rolling moment to bank the aircraft "
-                     "further into the turn the spiral starts",
-                     "nothing changes: the spiral root depends only on the yaw damping N'_r and on the "
-                     "weathercock stability N'_beta",
-                     "it turns into an oscillation: with less dihedral the spiral and the roll subsidence "
-                     "merge into the Dutch roll")),
+                     "further into the turn that the spiral starts",
+                     "nothing changes: the spiral root depends only on the yaw damping N'_r and the weathercock "
+                     "stability N'_beta, on no L' term",
+                     "it turns into an oscillation: with less dihedral the spiral and the roll subsidence merge "
+                     "into a slow pair like the Dutch roll")),
     "mc_routh": ("For a second-order characteristic equation lambda^2 + a1 lambda + a0 = 0 with real "
                  "coefficients, when are both roots in the left half-plane?",
-                 ("exactly when a1 > 0 and a0 > 0: a1 is minus the sum of the roots, a0 their product",
-                  "exactly when a1^2 < 4 a0, so that the roots are complex",
-                  "exactly when a0 > 0, whatever the sign of a1",
-                  "exactly when a1 > 0, whatever the sign of a0")),
+                 ("exactly when a1 > 0 and a0 > 0 (a1 is minus the sum of the roots, a0 their product)",
+                  "exactly when a1^2 < 4 a0, so that the two roots are a complex-conjugate pair",
+                  "exactly when a0 > 0, whatever the sign of a1 (a0 is the product of the two roots)",
+                  "exactly when a1 > 0, whatever the sign of a0 (a1 is minus the sum of the two roots)")),
     "mc_tail_arm": ("Why does the horizontal tail give most of an airliner's pitch damping M_q, although its "
                     "area is a fraction of the wing's?",
-                    ("because its arm l_H enters twice: the pitch rate gives the tail an angle of attack "
-                     "q l_H / U0, and the extra lift acts on the same arm l_H",
-                     "because the tail's lift-curve slope is far larger than the wing's, so it lifts more "
-                     "for the same change of angle of attack",
+                    ("because its arm l_H enters twice: the pitch rate gives the tail an incidence q l_H / U0, "
+                     "and its lift acts on the same arm",
+                     "because the tail's lift-curve slope is far larger than the wing's, so it lifts more for the "
+                     "same change of angle of attack",
                      "because the elevator moves with the pitch rate and adds its own lift, which the wing "
                      "cannot do since it has no elevator",
-                     "because the downwash of the wing doubles the tail's angle of attack while the aircraft "
-                     "is pitching, and only while pitching")),
+                     "because the downwash of the wing doubles the tail's angle of attack while the aircraft is "
+                     "pitching, and only while pitching")),
     "mc_products": ("Linearizing m(W' + P V - Q U) about the turn keeps the term -Q0 u but drops q u. Why?",
-                    ("because q u is a product of two perturbations, of second order in their size, while "
-                     "-Q0 u is a reference value times one perturbation, of first order",
-                     "because q is zero in a steady turn, so every term that contains it vanishes identically",
-                     "because the product q u is absorbed into the aerodynamic force perturbation Delta Z_A",
-                     "because the linearization keeps only the terms that contain a reference value twice")),
+                    ("because q u is a product of two perturbations, of second order, while -Q0 u is a "
+                     "reference value times one: first order",
+                     "because q is zero in a steady turn, so every term that contains it vanishes identically, "
+                     "while the reference rate Q0 does not",
+                     "because the product q u is absorbed into the aerodynamic force perturbation Delta Z_A, "
+                     "which is expanded in the same variables",
+                     "because the linearization keeps only the terms that contain a reference value twice, and "
+                     "neither q nor u is a reference value")),
     "mc_washout": ("Why do yaw dampers feed the yaw rate through a washout s/(s + 1/tau)?",
-                   ("because the washout adds phase lead at the Dutch-roll frequency, so the same gain gives "
-                    "more damping than the plain loop",
-                    "because in a steady turn the yaw rate is constant: the plain damper would hold rudder "
-                    "against every turn, while the washout blocks a steady yaw rate and passes the Dutch roll",
+                   ("because the washout adds phase lead at the Dutch-roll frequency, so the same gain gives more "
+                    "damping than the plain loop would give",
+                    "because in a steady turn the yaw rate is constant: the washout blocks it, so the damper "
+                    "does not fight turns, and passes the Dutch roll",
                     "because the rudder's actuator cannot follow a yaw-rate signal faster than tau, so the "
-                    "filter keeps the rudder from saturating",
-                    "because without the filter the spiral root turns oscillatory and the closed loop loses "
-                    "its spiral mode altogether")),
+                    "filter keeps the rudder from saturating in gusts",
+                    "because without the filter the spiral root would turn into an oscillation, and the closed "
+                    "loop would lose its spiral mode altogether")),
 })
