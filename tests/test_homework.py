@@ -429,6 +429,34 @@ def test_multiple_choice_length_is_no_giveaway():
     assert not [ex for ex, flags in by_ex.items() if len(flags) > 1 and all(flags)]
 
 
+@pytest.mark.parametrize("ex", EXERCISES)
+def test_setup_lines_print_no_none_or_nan(ex):
+    """What the set-up cells (every code cell before the first answer) print for variants 1-5
+    (every flight condition the exercise draws): no "None", "nan" or "inf"."""
+    import contextlib
+    import io
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    nb = jupytext.read(ROOT / "chapters" / "homework" / f"{ex}.md")
+    cells = []
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        if {"solution", "test"} & set(cell.metadata.get("tags", [])):
+            break
+        cells.append(cell.source)
+    for sid in ids_for(ex, wanted=(1, 2, 3, 4, 5)):
+        out, ns = io.StringIO(), {}
+        with contextlib.redirect_stdout(out):
+            for src in cells:
+                exec(compile(src.replace('STUDENT_ID = ""', f"STUDENT_ID = {sid!r}"), f"<{ex}>", "exec"), ns)
+        text = out.getvalue()
+        assert text.strip(), ex
+        assert not re.search(r"\b(None|nan|inf)\b", text, re.I), (ex, sid, text)
+
+
 def test_failed_check_in_a_real_kernel_is_one_message_and_run_all_goes_on():
     """The release run in a kernel (nbclient, as JupyterLab's Run All): every failing check
     shows its message alone, no traceback into the library, and the cells after it run."""

@@ -98,6 +98,8 @@ def _draw(exercise: str, k: int) -> dict:
         v.update(condition=_OSC[(k - 1) % 4])
     elif exercise == "ex16-8":
         v.update(aileron_deg=u(0.5, 3.0, 2), aileron_s=u(0.5, 3.0, 2), rudder_deg=u(0.5, 2.5, 2))
+    if v.get("static_margin") is not None and v["condition"] != "2":
+        v["static_margin"] = None  # only condition 2's data give a static margin to move the CG from
     return v
 
 
