@@ -49,7 +49,8 @@ def valid(res: dict, spec: dict):
     assert set(res) <= {"score", "execution_time", "output", "visibility", "stdout_visibility", "extra_data", "tests"}
     assert isinstance(res["score"], float) and res["visibility"] in VISIBILITY
     assert res["stdout_visibility"] in VISIBILITY
-    assert [t["name"] for t in res["tests"]] == [t["test"] for t in spec["tests"]]
+    assert [t["name"] for t in res["tests"]] == ([t["test"] for t in spec["tests"]]
+                                                 + [f"{m['test']} (written)" for m in spec.get("manual", [])])
     for t in res["tests"]:
         assert set(t) <= {"score", "max_score", "status", "name", "name_format", "number", "output", "tags",
                           "visibility", "extra_data", "output_format"}
@@ -99,6 +100,11 @@ def test_honest_and_wrong_submissions(package, tmp_path):
     good = container(tmp_path / "a", "s001", honest("s001"))
     valid(good, spec)
     assert good["score"] == full, good
+    # the written answer: reported for hand grading, 0 of 0 points (its 2 points are Gradescope's
+    # manually graded question, never the autograder's)
+    (hand,) = [t for t in good["tests"] if t["name"].endswith("(written)")]
+    assert hand["score"] == hand["max_score"] == 0.0 and "manual, to be graded by hand" in hand["output"]
+    assert "2 points" in hand["output"] and "16.217 is within" in hand["output"]
     # a wrong one: s002 hands in s001's answers (another variant's), with its own id
     unpack(package, tmp_path / "b")
     bad = container(tmp_path / "b", "s002", honest("s001"))

@@ -284,6 +284,39 @@ def test_honest_full_marks_attackers_zero(graded):
     assert all(got == 0.0 and full > 0 for got, full in attackers.values()), attackers
 
 
+def test_written_answer_reported_for_hand_grading(graded):
+    """ex16-6's written answer: a row of 0 of 0 points marked "manual, to be graded by hand"
+    with its 2 points and the student's text; the autograded total stays the full marks."""
+    nb = "s001/ex16-6/ex16-6.ipynb"
+    rows = [r for r in graded["rows"] if r["notebook"] == nb]
+    hand = [r for r in rows if r["test"].endswith("(written)")]
+    assert len(hand) == 1 and float(hand[0]["points"]) == float(hand[0]["max_points"]) == 0.0, hand
+    assert hand[0]["status"] == "manual, to be graded by hand (2 points)"
+    assert totals(rows)[nb] == (full_marks("ex16-6"), full_marks("ex16-6"))
+    fb = fb_of(graded, "s001", "ex16-6__ex16-6")
+    assert "[manual, to be graded by hand] manual, to be graded by hand, 2 points: " in fb
+    assert "16.217 is within a few per cent" in fb  # the text the grader reads
+    assert "(+ 2 points of written answers, manual, to be graded by hand)" in fb
+
+
+def test_written_answer_rows_from_the_release_and_the_solution():
+    """Unit check of grade.manual_rows: an untouched answer cell reads as no answer (0 of 0
+    points, never lost), the solution's as its text; the release holds no model answer."""
+    import grade
+
+    spec = json.loads((ROOT / "book" / "homework" / "autograder" / "ex16-5.json").read_text())
+    assert [(m["test"], m["points"]) for m in spec["manual"]] == [("what the linear model misses", 3.0)]
+    rel = release("ex16-5")
+    cell = next(c for c in rel.cells if c.metadata.get("nbgrader", {}).get("grade_id") == spec["manual"][0]["grade_id"])
+    assert cell.cell_type == "markdown" and cell.metadata.nbgrader["solution"] and cell.metadata.nbgrader["grade"]
+    assert cell.metadata.nbgrader["points"] == 3.0 and "YOUR ANSWER HERE" in cell.source
+    assert "second-order" not in json.dumps(rel.dict())
+    (row,) = grade.manual_rows(spec, rel)
+    assert (row["points"], row["max_points"]) == (0.0, 0.0) and row["message"].endswith("(no written answer)")
+    (row,) = grade.manual_rows(spec, solution("ex16-5", "s001"))
+    assert "second-order scaling" in row["message"] and row["status"] == "manual, to be graded by hand (3 points)"
+
+
 def test_within_time_bound(graded):
     print(f"class graded in {graded['elapsed']:.1f} s")
     assert graded["elapsed"] < TIME_BOUND, graded["elapsed"]

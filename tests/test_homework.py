@@ -282,6 +282,25 @@ def test_mistake_mode_swapped():
     assert len(bad) == 8 and all("eigenvector" in m for m in bad.values())
 
 
+def test_by_magnitude_hint_where_the_frequencies_cross():
+    """ex16-1 variant 21 has the CG near the neutral point: there the short period (named by
+    its eigenvector) oscillates more slowly than the phugoid, so taking the faster oscillation
+    for the short period swaps the modes and earns the by-size hint. In a variant where the
+    faster oscillation is the short period, the same swap gets the other-mode hint only."""
+    near, normal = ids_for("ex16-1", wanted=(21, 1))
+    sizes = homework.HINTS["by_magnitude"][:40]
+    for sid, crossed in ((near, True), (normal, False)):
+        a = solve("ex16-1", sid)
+        assert (float(a["T_sp"]) > float(a["T_ph"])) == crossed  # the periods cross in one only
+        for q in ("zeta", "omega_n", "T", "t_half"):
+            a[f"{q}_sp"], a[f"{q}_ph"] = a[f"{q}_ph"], a[f"{q}_sp"]
+        bad = failing("ex16-1", a, sid)
+        msgs = [m for t, m in bad.items() if "short period" in t or "phugoid" in t]
+        assert len(msgs) == 8, bad
+        assert all((sizes in m) == crossed for m in msgs), msgs
+        assert all(crossed or "the value of the other mode" in m for m in msgs), msgs
+
+
 def test_mistake_left_eigenvector_and_radians():
     a = solve("ex16-1", SID)
     _, wrong = ref.reference("ex16-1", SID)

@@ -144,6 +144,9 @@ def verified_spec(ex: str) -> dict:
             got = [{k: t.get(k) for k in ("test", "points", "code")} for t in spec.get("tests", [])]
             want = [{k: t.get(k) for k in ("test", "points", "code")} for t in want]
             problems = []
+            manual = [{k: t.get(k) for k in ("test", "points")} for t in spec.get("manual", [])]
+            if manual != [{k: t[k] for k in ("test", "points")} for t in hw.manual_of(hw.read_master(master))]:
+                problems.append("its written answers graded by hand differ from the master's")
             if got != want:
                 diff = next((w["test"] for g, w in zip(got, want, strict=False) if g != w), None) or "the number of tests"
                 problems.append(f"its tests differ from the master's ({diff})")
@@ -319,6 +322,28 @@ def _run_tests(spec: dict, student_id: str, answers: dict) -> list[dict]:
     return rows
 
 
+MANUAL = "manual, to be graded by hand"
+
+
+def manual_rows(spec: dict, nb) -> list[dict]:
+    """The written answers graded by hand (``spec["manual"]``): 0 of 0 points in every total
+    (never awarded, never lost automatically), their points in the status, the student's text
+    (found by nbgrader's grade_id, else by cell id) in the message for the grader to read."""
+    rows = []
+    for m in spec.get("manual", []):
+        cells = [c for c in (nb.cells if nb is not None else []) if c.get("cell_type") == "markdown"]
+        hit = next((c for c in cells if c.get("metadata", {}).get("nbgrader", {}).get("grade_id") == m["grade_id"]),
+                   next((c for c in cells if c.get("id") == m["cell"]), None))
+        text = "" if hit is None else "\n".join(line for line in hit.source.splitlines()
+                                                if not line.lstrip().startswith("<!--")).strip()
+        if text in ("", "YOUR ANSWER HERE"):
+            text = "(no written answer)"
+        rows.append(dict(test=f"{m['test']} (written)", points=0.0, max_points=0.0,
+                         status=f"{MANUAL} ({m['points']:g} points)", message=f"{MANUAL}, {m['points']:g} points: {text}",
+                         manual_points=float(m["points"])))
+    return rows
+
+
 def variant_of(ex: str, sid: str):
     from smallpert.course.homework import variant_index
 
@@ -408,6 +433,8 @@ class Grader:
             status = "submitted unmodified: every test scores zero"
             sid = where.get("graded_id", "")
             rows = self.zero_rows(rel, ex, sid, status)
+            rows += [dict(notebook=str(rel), exercise=ex, student_id=sid, variant="", test=r["test"], points=0.0,
+                          max_points=0.0, status=r["status"], message=r["message"]) for r in manual_rows(spec, nb)]
             return dict(rel=str(rel), rows=rows, feedback=f"{rel}: exercise {ex}: note: {status}\n", student_id=sid,
                         exercise=ex, flags=flags, code=code)
         log = self.execute(cells, spec["answers"])
@@ -440,10 +467,15 @@ class Grader:
                 head.append(f"code cell {c['cell'] + 1}: {c['status']}")
         lines = head + [f"[{r['points']:g}/{r['max_points']:g}] {r['test']}: {r['message']}" for r in rows]
         total = sum(r["points"] for r in rows)
-        lines.append(f"total {total:g}/{sum(r['max_points'] for r in rows):g}")
+        by_hand = manual_rows(spec, nb)
+        hand = sum(r["manual_points"] for r in by_hand)
+        lines += [f"[{MANUAL}] {r['message']}" for r in by_hand]
+        lines.append(f"total {total:g}/{sum(r['max_points'] for r in rows):g}"
+                     + (f" (+ {hand:g} points of written answers, {MANUAL})" if by_hand else ""))
         status = "; ".join(log.get("events", [])) or "graded"
         out = [dict(notebook=str(rel), exercise=ex, student_id=sid, variant=vidx, test=r["test"], points=r["points"],
-                    max_points=r["max_points"], status=status, message=r["message"]) for r in rows]
+                    max_points=r["max_points"], status=r.get("status", status), message=r["message"])
+               for r in rows + by_hand]
         return dict(rel=str(rel), rows=out, feedback="\n".join(lines) + "\n", student_id=sid, exercise=ex,
                     flags=flags, code=code)
 

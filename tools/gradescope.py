@@ -22,6 +22,13 @@ in the container; the container is the memory/CPU bound) and writes
 ``/autograder/results/results.json``: ``score``, ``output``, ``visibility``,
 ``stdout_visibility`` and one entry per test with ``name``, ``score``, ``max_score``,
 ``output`` and ``visibility``.
+
+A written answer graded by hand (the autograder file's ``manual`` list) is left out of the
+autograded total: the top-level ``score`` (the specification's "optional, but required if not
+on each test case") is given, the sum of the autograded tests, and the written answer shows
+as a test with ``score`` 0 of ``max_score`` 0 whose output says "manual, to be graded by
+hand" with its points. In Gradescope, give those points to a manually graded question of the same
+programming assignment (Edit Outline), so the autograder never awards or takes them.
 """
 
 from __future__ import annotations
@@ -81,6 +88,10 @@ def main():
     spec = json.loads((SOURCE / "book" / "homework" / "autograder" / f"{{EXERCISE}}.json").read_text())
     zero = [dict(name=t["test"], score=0.0, max_score=float(t["points"]), output="", visibility="visible")
             for t in spec["tests"]]
+    # the written answers: not autograded; their points belong to a manually graded question
+    zero += [dict(name=f"{{m['test']}} (written)", score=0.0, max_score=0.0, visibility="visible",
+                  output=f"{{grade.MANUAL}} ({{m['points']:g}} points, not part of this autograder's score)")
+             for m in spec.get("manual", [])]
     try:
         meta = json.loads((base / "submission_metadata.json").read_text())
         sid = str(meta["users"][0].get("sid") or "").strip()
@@ -117,6 +128,9 @@ def main():
         res = g.grade(flat, rel)
     tests = [dict(name=r["test"], score=float(r["points"]), max_score=float(r["max_points"]),
                   output=r.get("message", r["status"]), visibility="visible") for r in res["rows"]]
+    for t in tests:
+        if t["output"].startswith(grade.MANUAL):
+            t["output"] += " (not part of this autograder's score)"
     note = res["feedback"].splitlines()
     output = "\n".join(line for line in note if not line.startswith("["))
     out.write_text(json.dumps(results(sum(t["score"] for t in tests), output, tests), indent=1))

@@ -43,6 +43,10 @@ OUT = ROOT / "book" / "homework"
 STATE = OUT / ".build-state.json"
 TEST_HEADER = re.compile(r"^#\s*test:\s*(?P<name>.+?)\s*\((?P<points>\d+(?:\.\d+)?)\s*points?"
                          r"(?:;\s*(?P<each>\d+(?:\.\d+)?)\s+each:\s*(?P<parts>[^)]+))?\)\s*$")
+# a written answer graded by hand: a markdown cell tagged "manual" whose first line is
+# <!-- written: NAME (P points, graded by hand) --> (nbgrader's "manually graded answer")
+WRITTEN_HEADER = re.compile(r"^<!--\s*written:\s*(?P<name>.+?)\s*\((?P<points>\d+(?:\.\d+)?)\s*points?,\s*"
+                            r"graded by hand\)\s*-->\s*$")
 STUDENT_ID_LINE = re.compile(r"^STUDENT_ID\s*=.*$", re.M)
 DEMO_ID = "instructor-demo"  # the id the executed solutions are shown for (a variant like any other)
 TIMEOUT = 120
@@ -74,6 +78,13 @@ def read_master(path: Path):
         if "solution" in tags:
             cell.metadata["nbgrader"] = dict(grade=False, grade_id=f"{ex}-solution-{i:03d}", locked=False,
                                              schema_version=3, solution=True, task=False)
+        elif "manual" in tags:
+            m = WRITTEN_HEADER.match(cell.source.splitlines()[0]) if cell.cell_type == "markdown" else None
+            if not m:
+                raise SystemExit(f"{path}: cell {i} is tagged manual but is not a markdown cell whose first line "
+                                 "is '<!-- written: NAME (P points, graded by hand) -->'")
+            cell.metadata["nbgrader"] = dict(grade=True, grade_id=f"{ex}-written-{i:03d}", locked=False,
+                                             points=float(m["points"]), schema_version=3, solution=True, task=False)
         elif "test" in tags:
             m = TEST_HEADER.match(cell.source.splitlines()[0])
             if not m:
@@ -122,12 +133,30 @@ def tests_of(nb, hidden: bool = True) -> list[dict]:
     return out
 
 
+def manual_of(nb) -> list[dict]:
+    """The written answers graded by hand: name, points, cell id and nbgrader grade_id. They are
+    not autograder tests: ``make grade`` and Gradescope report them as to be graded by hand."""
+    out = []
+    for c in nb.cells:
+        md = c.get("metadata", {}).get("nbgrader", {})
+        if md.get("grade") and md.get("solution") and c.get("cell_type") == "markdown":
+            m = WRITTEN_HEADER.match(c["source"].splitlines()[0])
+            out.append(dict(test=m["name"], points=float(m["points"]), cell=c["id"], grade_id=md["grade_id"]))
+    return out
+
+
 def points_cell(nb):
     """The statement of how points are given, from the test headers (the master declares them)."""
     import nbformat
 
-    lines, total = [], 0.0
+    lines, total, by_hand = [], 0.0, 0.0
     for c in nb.cells:
+        if "manual" in c.get("metadata", {}).get("tags", []):
+            m = WRITTEN_HEADER.match(c.source.splitlines()[0])
+            by_hand += float(m["points"])
+            lines.append(f"- {m['name']}: {float(m['points']):g} points, a written answer graded by hand "
+                         "(no self-check judges it)")
+            continue
         if "test" not in c.get("metadata", {}).get("tags", []):
             continue
         m = TEST_HEADER.match(c.source.splitlines()[0])
@@ -137,7 +166,9 @@ def points_cell(nb):
                          + ", ".join(f"`{p}`" for p in m["parts"].split()))
         else:
             lines.append(f"- {m['name']}: {float(m['points']):g} points, all or nothing")
-    text = (f"**How points are given** ({total:g} in all). Each self-check cell below is one test; `make grade` "
+    total += by_hand
+    hand = f", {by_hand:g} of them for written answers graded by hand" if by_hand else ""
+    text = (f"**How points are given** ({total:g} in all{hand}). Each self-check cell below is one test; `make grade` "
             "runs the same checks on your saved answers. A check that fails shows why and does not stop "
             "Run All.\n\n" + "\n".join(lines))
     return nbformat.v4.new_markdown_cell(text)
@@ -283,7 +314,7 @@ def main(argv=None) -> int:
         from smallpert.course.homework import ANSWERS
 
         grader = dict(exercise=ex, answers=list(ANSWERS[ex]), release_fingerprint=code_fingerprint(student),
-                      tests=tests_of(nb))
+                      tests=tests_of(nb), **({"manual": manual_of(nb)} if manual_of(nb) else {}))
         (OUT / "autograder").mkdir(parents=True, exist_ok=True)
         (OUT / "autograder" / f"{ex}.json").write_text(json.dumps(grader, indent=1, sort_keys=True) + "\n")
         state[ex] = keys[ex]

@@ -37,7 +37,9 @@ def _modes_ref(mb, r, wrong, A):
         m = mb[name]
         r.update({f"zeta_{s}": m.zeta, f"omega_n_{s}": m.omega_n, f"T_{s}": m.period, f"t_half_{s}": m.t_half})
     w = np.linalg.eigvals(A)
-    up = sorted(w[w.imag > 0], key=lambda z: -abs(z))  # picked by |lambda|: the mistake
+    # picked by size, the faster oscillation taken for the short period: the mistake (it is the
+    # right pick in most variants, the swapped one where the CG is near the neutral point)
+    up = sorted(w[w.imag > 0], key=lambda z: -z.imag)
     for s, o, lam in (("sp", "ph", up[0]), ("ph", "sp", up[-1])):
         by = {"zeta": -lam.real / abs(lam), "omega_n": abs(lam), "T": 2 * math.pi / lam.imag,
               "t_half": math.log(2) / -lam.real}

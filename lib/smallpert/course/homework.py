@@ -59,6 +59,11 @@ SOURCE = {
 
 # The B747 conditions whose phugoid is a complex pair (condition 7's is two real roots).
 _OSC = ("2", "5", "9", "10")
+# ex16-1 variants (condition 2) with the CG just ahead of the neutral point: the short period,
+# nearly critically damped, oscillates more slowly than the phugoid (T_sp ~ 150 s, T_ph ~ 110 s),
+# so taking the faster oscillation for the short period picks the wrong pair
+# (tests/test_homework.py::test_by_magnitude_hint_where_the_frequencies_cross).
+_NEAR_NEUTRAL = {21: 0.0175, 33: 0.0155}
 
 
 def _draw(exercise: str, k: int) -> dict:
@@ -81,6 +86,7 @@ def _draw(exercise: str, k: int) -> dict:
         v["speed"] = round(math.sqrt(v["weight"] * r), 4)
     if exercise == "ex16-1":
         v.update(condition=_OSC[(k - 1) % 4], static_margin=u(0.12, 0.30))
+        v["static_margin"] = _NEAR_NEUTRAL.get(k, v["static_margin"])
         if v["condition"] == "2" and v["speed"] ** 2 < v["weight"]:
             # slower than the data in the approach condition, the phugoid grows (no time to half)
             v["speed"] = round(math.sqrt(v["weight"] * (2.0 - v["speed"] ** 2 / v["weight"])), 4)
@@ -218,7 +224,7 @@ def _lon_modes(other=True):
     out = {}
     for s in ("sp", "ph"):
         for q in _MODES:
-            out[f"{q}_{s}"] = _a(unit=_UNITS[q], mistakes=("other_mode", "by_magnitude") if other else ())
+            out[f"{q}_{s}"] = _a(unit=_UNITS[q], mistakes=("by_magnitude", "other_mode") if other else ())
     return out
 
 
@@ -273,9 +279,10 @@ ANSWERS: dict[str, dict[str, Answer]] = {
 HINTS = {
     "other_mode": "this is the value of the other mode. Identify each mode by its eigenvector (which "
                   "states move, how much, in what phase), not by the position numpy returns it in.",
-    "by_magnitude": "this is what picking the modes by the size of |lambda| gives for your variant, "
-                    "where the two are close: look at the eigenvectors instead (see the hint on picking "
-                    "the modes).",
+    "by_magnitude": "this is what picking the modes by size gives for your variant (the faster "
+                    "oscillation, the larger |Im lambda|, taken for the short period): near the neutral point "
+                    "the short period can oscillate more slowly than the phugoid. Identify each pair by its "
+                    "eigenvector (see the hint on picking the modes).",
     "sign_lost": "the sign is lost: a growing motion has sigma > 0, so zeta = -sigma/|lambda| is negative, "
                  "while omega_n = |lambda| stays positive.",
     "left": "this is the left eigenvector (a row of inv(V)); phasors use the right eigenvector, a column "
