@@ -144,8 +144,9 @@ test-build: $(DEV_STAMP)
 # The homework tests (tests/homework/test_homework.py, tests/homework/test_grading.py): the release, the
 # solutions' full marks, and adversarial submissions graded in their sandboxes. One worker
 # a file (`--dist loadfile`): the adversarial set is graded once, by the worker of its file.
+# tests/homework/test_homework_lab.py opens a release in a real JupyterLab in headless Chromium.
 test-grading: $(DEV_STAMP)
-	$(PY) -m pytest -q -rs $(JUNIT) -p no:cacheprovider -n 2 --dist loadfile -m grading tests/homework/test_grading.py tests/homework/test_homework.py tests/homework/test_student_pack.py tests/homework/test_gradescope.py
+	$(PY) -m pytest -q -rs $(JUNIT) -p no:cacheprovider -n 2 --dist loadfile -m grading tests/homework/test_grading.py tests/homework/test_homework.py tests/homework/test_student_pack.py tests/homework/test_gradescope.py tests/homework/test_homework_lab.py
 
 # Every page of the HTML book in headless Chromium, offline (tests/book/test_browser.py), and
 # every explorable moved by its slider (tests/book/test_explorables_browser.py), the
