@@ -496,6 +496,21 @@ def test_failed_check_in_a_real_kernel_is_one_message_and_run_all_goes_on():
     assert all(c.execution_count for c in nb.cells if c.cell_type == "code")  # Run All went on
 
 
+def test_forgotten_student_id_is_one_message_in_a_real_kernel():
+    """Run All of a release with STUDENT_ID left empty: the set-up cell says what to do in one
+    message, with no traceback into the library."""
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(RELEASE / "ex16-6.ipynb", as_version=4)
+    nb.cells = nb.cells[:5]  # the statement, the id cell and the set-up cell
+    NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True).execute(cwd=str(RELEASE))
+    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"]
+    assert len(errors) == 1, errors
+    text = "\n".join(errors[0].traceback)
+    assert "no student id" in text and "STUDENT_ID" in text
+    assert "Traceback" not in text and "homework.py" not in text and len(errors[0].traceback) <= 2
+
+
 # --- the build ---------------------------------------------------------------------------------------
 
 def test_build_byte_identical_and_incremental(tmp_path):

@@ -40,7 +40,11 @@ ITERATIONS = 400  # PBKDF2 rounds per hash (about 0.2 ms): the cost of trying on
 
 
 class HomeworkError(ValueError):
-    """A bad student id, exercise or answer name."""
+    """A bad student id, exercise or answer name. In IPython it shows as its message alone
+    (no traceback into this module): the first thing a student who forgot the id sees."""
+
+    def _render_traceback_(self):
+        return [f"\x1b[31mHomeworkError: {line}\x1b[0m" for line in str(self).splitlines()]
 
 
 # --- variants -----------------------------------------------------------------------------
