@@ -363,8 +363,8 @@ MC = {
     "mc_spiral": ("Why is the roll mode a single real root?",
                   ("because the rolling moment due to roll rate (L_p) opposes p while nothing restores phi: p "
                    "obeys a first-order lag",
-                   "because the Dutch roll takes every oscillation of the lateral motion, so the two roots left "
-                   "over must both be real",
+                   "because L_beta, the rolling moment due to sideslip, is zero for a swept wing, so nothing "
+                   "couples the roll rate to the sideslip",
                    "because the ailerons are held fixed during the motion, and a fixed control surface cannot "
                    "make an oscillating rolling moment",
                    "because the roll and the spiral roots form one pair, and the weathercock stability N_beta "
