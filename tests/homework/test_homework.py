@@ -282,6 +282,25 @@ def test_mistake_mode_swapped():
     assert len(bad) == 8 and all("eigenvector" in m for m in bad.values())
 
 
+def test_by_magnitude_hint_where_the_frequencies_cross():
+    """ex16-1 variant 21 has the CG near the neutral point: there the short period (named by
+    its eigenvector) oscillates more slowly than the phugoid, so taking the faster oscillation
+    for the short period swaps the modes and earns the by-size hint. In a variant where the
+    faster oscillation is the short period, the same swap gets the other-mode hint only."""
+    near, normal = ids_for("ex16-1", wanted=(21, 1))
+    sizes = homework.HINTS["by_magnitude"][:40]
+    for sid, crossed in ((near, True), (normal, False)):
+        a = solve("ex16-1", sid)
+        assert (float(a["T_sp"]) > float(a["T_ph"])) == crossed  # the periods cross in one only
+        for q in ("zeta", "omega_n", "T", "t_half"):
+            a[f"{q}_sp"], a[f"{q}_ph"] = a[f"{q}_ph"], a[f"{q}_sp"]
+        bad = failing("ex16-1", a, sid)
+        msgs = [m for t, m in bad.items() if "short period" in t or "phugoid" in t]
+        assert len(msgs) == 8, bad
+        assert all((sizes in m) == crossed for m in msgs), msgs
+        assert all(crossed or "the value of the other mode" in m for m in msgs), msgs
+
+
 def test_mistake_left_eigenvector_and_radians():
     a = solve("ex16-1", SID)
     _, wrong = ref.reference("ex16-1", SID)
@@ -402,6 +421,61 @@ def test_release_has_no_solutions():
         assert "= ..." in text and re.search(r"check(\.\w+)?\(", text)
 
 
+def _mc_questions():
+    """(exercise, name, options, index of the right option) of every multiple choice."""
+    return [(ex, name, homework.mc_text(ex, name)[1], ref.MC_RIGHT[ex, name])
+            for ex in EXERCISES for name, s in ANSWERS[ex].items() if s.choices]
+
+
+def test_multiple_choice_length_is_no_giveaway():
+    """The right option is not the one to pick by its length: it is the strictly longest
+    (or the strictly shortest) in at most a third of the questions, never more than 15 %
+    longer than the longest wrong option, and no exercise's right options are all the longest."""
+    qs = _mc_questions()
+    assert len(qs) >= len(EXERCISES)  # every exercise has one
+    longest, shortest, by_ex = [], [], {}
+    for ex, name, opts, i in qs:
+        n = [len(o) for o in opts]
+        wrong = n[:i] + n[i + 1:]
+        assert n[i] <= 1.15 * max(wrong), (ex, name, n, i)
+        if n[i] > max(wrong):
+            longest.append((ex, name))
+        if n[i] < min(wrong):
+            shortest.append((ex, name))
+        by_ex.setdefault(ex, []).append(n[i] > max(wrong))
+    assert len(longest) <= len(qs) / 3, longest
+    assert len(shortest) <= len(qs) / 3, shortest
+    assert not [ex for ex, flags in by_ex.items() if len(flags) > 1 and all(flags)]
+
+
+@pytest.mark.parametrize("ex", EXERCISES)
+def test_setup_lines_print_no_none_or_nan(ex):
+    """What the set-up cells (every code cell before the first answer) print for variants 1-5
+    (every flight condition the exercise draws): no "None", "nan" or "inf"."""
+    import contextlib
+    import io
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    nb = jupytext.read(ROOT / "chapters" / "homework" / f"{ex}.md")
+    cells = []
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        if {"solution", "test"} & set(cell.metadata.get("tags", [])):
+            break
+        cells.append(cell.source)
+    for sid in ids_for(ex, wanted=(1, 2, 3, 4, 5)):
+        out, ns = io.StringIO(), {}
+        with contextlib.redirect_stdout(out):
+            for src in cells:
+                exec(compile(src.replace('STUDENT_ID = ""', f"STUDENT_ID = {sid!r}"), f"<{ex}>", "exec"), ns)
+        text = out.getvalue()
+        assert text.strip(), ex
+        assert not re.search(r"\b(None|nan|inf)\b", text, re.I), (ex, sid, text)
+
+
 def test_failed_check_in_a_real_kernel_is_one_message_and_run_all_goes_on():
     """The release run in a kernel (nbclient, as JupyterLab's Run All): every failing check
     shows its message alone, no traceback into the library, and the cells after it run."""
@@ -420,6 +494,21 @@ def test_failed_check_in_a_real_kernel_is_one_message_and_run_all_goes_on():
         assert "not answered yet" in text and "Traceback" not in text and "homework.py" not in text
         assert len(e.traceback) <= 3
     assert all(c.execution_count for c in nb.cells if c.cell_type == "code")  # Run All went on
+
+
+def test_forgotten_student_id_is_one_message_in_a_real_kernel():
+    """Run All of a release with STUDENT_ID left empty: the set-up cell says what to do in one
+    message, with no traceback into the library."""
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(RELEASE / "ex16-6.ipynb", as_version=4)
+    nb.cells = nb.cells[:5]  # the statement, the id cell and the set-up cell
+    NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True).execute(cwd=str(RELEASE))
+    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"]
+    assert len(errors) == 1, errors
+    text = "\n".join(errors[0].traceback)
+    assert "no student id" in text and "STUDENT_ID" in text
+    assert "Traceback" not in text and "homework.py" not in text and len(errors[0].traceback) <= 2
 
 
 # --- the build ---------------------------------------------------------------------------------------
