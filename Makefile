@@ -74,7 +74,7 @@ $(DEV_STAMP): $(ENV_STAMP) environment-dev.txt
 # contents, errata) out of date, a journal left by a killed build. Only then is the stamp
 # forced and the build run, so `make -q` answers truthfully and a no-op `make` runs nothing.
 ifneq ($(filter all book,$(or $(MAKECMDGOALS),all)),)
-BOOK_STALE := $(shell if [ -x $(PY) ] && [ -f $(ENV_STAMP) ]; then $(PY) tools/build.py --list 2>&1 || echo failed; \
+BOOK_STALE := $(shell if [ -x $(PY) ] && [ -f $(ENV_STAMP) ]; then $(PY) -m tools.build --list 2>&1 || echo failed; \
                       else echo no environment; fi)
 endif
 BOOK_STAMP := book/.stamp
@@ -82,13 +82,13 @@ BOOK_STAMP := book/.stamp
 book: $(BOOK_STAMP)
 
 $(BOOK_STAMP): $(ENV_STAMP) $(if $(BOOK_STALE),FORCE)
-	$(PY) tools/build.py $(BUILD_ARGS)
+	$(PY) -m tools.build $(BUILD_ARGS)
 	@touch $@
 
 FORCE:
 
 rebuild: $(ENV_STAMP)
-	$(PY) tools/build.py --all $(BUILD_ARGS)
+	$(PY) -m tools.build --all $(BUILD_ARGS)
 
 # `make test`: every check, in this order: the unit tests and nbval (test-suite), the build
 # tool's tests (test-build), the homework grading tests (test-grading), the browser check of
@@ -114,7 +114,7 @@ test: $(DEV_STAMP)
 	$(if $(filter sandbox,$(SKIPPED)),,export SMALLPERT_REQUIRE_SANDBOX=1;) \
 	status=0; for step in $(TEST_STEPS); do \
 	  $(MAKE) --no-print-directory $$step TEST_REPORTS="$$reports" || status=1; done; \
-	SKIP=$(SKIP) $(PY) tools/test_summary.py "$$reports" $(TEST_STEPS) || status=1; exit $$status
+	SKIP=$(SKIP) $(PY) -m tools.test_summary "$$reports" $(TEST_STEPS) || status=1; exit $$status
 
 # ruff (pyflakes and bugbear rules) first, then unit tests and nbval in one pytest run on
 # two workers (pytest-xdist): `--dist loadfile` keeps each notebook's cells together in one
@@ -194,10 +194,10 @@ html: $(DEV_STAMP)
 pdf: export SOURCE_DATE_EPOCH = $(BOOK_DATE)
 pdf: $(DEV_STAMP)
 	$(VENV)/bin/jupyter-book build --quiet --builder singlehtml book --path-output book/_build/pdf
-	$(PY) tools/pdf.py book/_build/pdf/_build/singlehtml book/_build/pdf/book.pdf
+	$(PY) -m tools.pdf book/_build/pdf/_build/singlehtml book/_build/pdf/book.pdf
 
 bench: $(DEV_STAMP)
-	$(PY) tools/bench.py
+	$(PY) -m tools.bench
 
 clean:
 	rm -rf book/.staging book/.build-state.json book/.build.lock book/homework/.build-state.json book/_build .cache .pytest_cache .hypothesis
@@ -208,7 +208,7 @@ clean:
 # changed (content hashes), so it runs every time.
 .PHONY: homework grade
 homework: $(DEV_STAMP)
-	$(PY) tools/homework.py
+	$(PY) -m tools.homework
 
 # make grade SUBMISSIONS=dir GRADES=file.csv [ROSTER=roster.csv] [JOBS=2] [CELL_S=60]
 # [NOTEBOOK_S=180] [MEMORY_MB=3072] [PIDS=256] [CPUS=1] [TMP_MB=256] [UNSAFE=1] [NO_CGROUP=1]:
@@ -216,7 +216,7 @@ homework: $(DEV_STAMP)
 SUBMISSIONS ?= submissions
 GRADES      ?= grades.csv
 grade: homework
-	$(PY) tools/grade.py $(SUBMISSIONS) $(GRADES) $(if $(ROSTER),--roster $(ROSTER)) $(if $(JOBS),--jobs $(JOBS)) \
+	$(PY) -m tools.grade $(SUBMISSIONS) $(GRADES) $(if $(ROSTER),--roster $(ROSTER)) $(if $(JOBS),--jobs $(JOBS)) \
 	  $(if $(CELL_S),--cell-timeout $(CELL_S)) $(if $(NOTEBOOK_S),--notebook-timeout $(NOTEBOOK_S)) \
 	  $(if $(MEMORY_MB),--memory-mb $(MEMORY_MB)) $(if $(PIDS),--pids $(PIDS)) $(if $(CPUS),--cpus $(CPUS)) \
 	  $(if $(TMP_MB),--tmp-mb $(TMP_MB)) $(if $(UNSAFE),--unsafe) $(if $(NO_CGROUP),--no-cgroup)
@@ -226,10 +226,10 @@ grade: homework
 # book/_build/student-pack/ and book/_build/student-pack.tar.gz (outside git).
 .PHONY: student-pack
 student-pack: $(DEV_STAMP)
-	$(PY) tools/student_pack.py
+	$(PY) -m tools.student_pack
 
 # Gradescope autograder zips, one per exercise (README, "For instructors"):
 # book/_build/gradescope/ex16-N.zip (outside git).
 .PHONY: gradescope
 gradescope: $(DEV_STAMP)
-	$(PY) tools/gradescope.py
+	$(PY) -m tools.gradescope

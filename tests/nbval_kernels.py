@@ -14,7 +14,6 @@ every committed file back byte for byte, so state that leaked past the reset sho
 
 import logging
 import os
-import sys
 import tempfile
 from pathlib import Path
 
@@ -23,8 +22,7 @@ import nbval.plugin
 from nbval.kernel import RunningKernel
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
-from kernel_state import WARMUP, kernel_env, reset_code  # noqa: E402  (the build's tools are not a package)
+from tools.kernel_state import WARMUP, kernel_env, reset_code
 
 STARTUP_TIMEOUT = 60
 

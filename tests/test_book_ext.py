@@ -1,12 +1,7 @@
 r"""The book's Sphinx extension for tagged displays (book/_ext/math_tags.py): which
 delimiters a display with ``\tag`` gets instead of Sphinx's ``split`` wrapper."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
-
-from math_tags import top_level, wrap_tagged  # noqa: E402
+from math_tags import top_level, wrap_tagged  # book/_ext, on pytest's pythonpath (pytest.ini)
 
 
 def test_rows_inside_an_environment_stay_in_plain_display_math():
@@ -40,9 +35,7 @@ def test_labelled_tagged_display_is_numbered_and_linked_by_its_tag(tmp_path):
 
     src = tmp_path / "src"
     src.mkdir()
-    ext = Path(__file__).resolve().parents[1] / "book" / "_ext"
-    (src / "conf.py").write_text(
-        f"import sys; sys.path.insert(0, {str(ext)!r})\n"
+    (src / "conf.py").write_text(  # math_tags: importable already (pytest.ini's pythonpath)
         "extensions = ['myst_parser', 'math_tags']\n"
         "myst_enable_extensions = ['dollarmath', 'amsmath']\n"
         "math_eqref_format = '{number}'\n")

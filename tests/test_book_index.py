@@ -1,12 +1,7 @@
 """The index of the single-page build (book/_ext/book_index.py): Sphinx's grouped entries
 rendered with links to the targets of the one page, and the book's summary labels."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
-
-from book_index import _INDEX_SECTION, render_index  # noqa: E402
+from book_index import _INDEX_SECTION, render_index  # book/_ext, on pytest's pythonpath (pytest.ini)
 
 
 def test_entries_link_to_their_targets_by_page_title():

@@ -2,7 +2,7 @@
 published outputs), kernel reuse, and the faults a build must survive: a failing cell, a
 dying kernel, a kill while publishing, Ctrl-C, a second build waiting for the lock.
 
-Each build here is a real ``tools/build.py`` process; the chapters are one-liners, so the
+Each build here is a real ``python -m tools.build`` process; the chapters are one-liners, so the
 cost is kernel starts, kept few: one tree with reused kernels shared by several tests, and
 ``--fresh-kernels`` (no warm-up imports) where the kernel mode does not matter.
 """
@@ -35,6 +35,10 @@ kernelspec:
 """
 
 
+# The build's own files, copied into each tree (it runs from the tree: python -m tools.build).
+TOOLS = ("__init__.py", "project.py", "build.py", "kernel_state.py")
+
+
 def chapter(*cells: str) -> str:
     return HEADER + "\n# A chapter\n" + "".join(f"\n```{{code-cell}} ipython3\n{c}\n```\n" for c in cells)
 
@@ -44,7 +48,7 @@ def new_tree(root: Path, chapters: dict, lib: bool = False) -> Path:
     for name in ("matplotlibrc", "environment.txt"):
         shutil.copy(ROOT / name, root / name)
     (root / "tools").mkdir()
-    for tool in ("build.py", "kernel_state.py"):
+    for tool in TOOLS:
         shutil.copy(ROOT / "tools" / tool, root / "tools" / tool)
     if lib:
         shutil.copytree(ROOT / "lib" / "smallpert", root / "lib" / "smallpert",
@@ -56,19 +60,20 @@ def new_tree(root: Path, chapters: dict, lib: bool = False) -> Path:
 
 
 def command(root, *args):
-    return [sys.executable, str(root / "tools" / "build.py"), "--root", str(root), *args]
+    """The build of tree ``root``, run from it (``cwd=root``)."""
+    return [sys.executable, "-m", "tools.build", "--root", str(root), *args]
 
 
 def build(root, *args, fault=None):
     env = dict(os.environ)
     if not fault:
-        res = subprocess.run(command(root, *args), capture_output=True, text=True, timeout=300, env=env)
+        res = subprocess.run(command(root, *args), cwd=root, capture_output=True, text=True, timeout=300, env=env)
         return res.returncode, res.stdout + res.stderr
     # A build killed by its fault leaves its kernel to notice the dead parent by itself, some
     # seconds later; output goes to a file so as not to wait for the kernel to close a pipe.
     env["SMALLPERT_BUILD_FAULT"] = fault
     with open(root / f"fault-{fault}.log", "w+") as log:
-        code = subprocess.run(command(root, *args), stdout=log, stderr=subprocess.STDOUT, timeout=300,
+        code = subprocess.run(command(root, *args), cwd=root, stdout=log, stderr=subprocess.STDOUT, timeout=300,
                               env=env).returncode
         log.seek(0)
         return code, log.read()
@@ -225,13 +230,13 @@ def lock_then_ctrl_c(tmp_path, procs: list):
         "p": chapter(f"import os, time\nopen({str(started)!r}, 'w').write(str(os.getpid()))\n"
                      f"while not os.path.exists({str(go)!r}):\n    time.sleep(0.02)\nos.remove({str(go)!r})"),
         "q": chapter("print('q')")})
-    first = subprocess.Popen(command(root, "--fresh-kernels"), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+    first = subprocess.Popen(command(root, "--fresh-kernels"), cwd=root, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                              text=True)
     procs.append(first)
     second = None
     try:
         wait_for(lambda: started.is_file() and started.read_text(), first)
-        second = subprocess.Popen(command(root), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        second = subprocess.Popen(command(root), cwd=root, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         procs.append(second)
         assert second.stdout.readline() == "build: another build is running in this tree; waiting for it\n"
         with open(root / "chapters" / "p.md", "a") as fh:
@@ -282,7 +287,7 @@ def reused_build(tmp_path_factory):
     root = new_tree(tmp_path_factory.mktemp("reused"), CHAPTERS, lib=True)
     (root / "lib" / "smallpert" / "used.py").write_text("VALUE = 1\n")
     (root / "lib" / "smallpert" / "unused.py").write_text("VALUE = 1\n")
-    proc = subprocess.Popen(command(root, "--jobs", "1"), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(command(root, "--jobs", "1"), cwd=root, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     yield root, proc
     if proc.poll() is None:  # the module ended (deselected tests) before the build did
         proc.kill()

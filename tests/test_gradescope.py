@@ -16,7 +16,6 @@ import nbformat
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 pytestmark = pytest.mark.grading
 EX = "ex16-6"
 VISIBILITY = {"hidden", "after_due_date", "after_published", "visible"}
@@ -25,7 +24,7 @@ VISIBILITY = {"hidden", "after_due_date", "after_published", "visible"}
 def container(aut: Path, sid: str, nb) -> dict:
     """Gradescope's harness, approximated: /autograder/{source,submission,results} and the
     metadata, in a fresh root that holds only /usr, Python and the environment."""
-    import grade_sandbox as gs
+    from tools import grade_sandbox as gs
 
     (aut / "submission").mkdir(parents=True)
     (aut / "results").mkdir()
@@ -59,11 +58,11 @@ def valid(res: dict, spec: dict):
 
 @pytest.fixture(scope="module")
 def package(tmp_path_factory):
-    import grade_sandbox
+    from tools import grade_sandbox
 
     if grade_sandbox.bwrap_path() is None:
         pytest.skip("bubblewrap cannot create a sandbox here")
-    import gradescope
+    from tools import gradescope
 
     out = tmp_path_factory.mktemp("gs")
     assert gradescope.main(["--out", str(out), EX]) == 0

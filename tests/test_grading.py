@@ -20,9 +20,8 @@ import nbformat
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-GRADE = ROOT / "tools" / "grade.py"
+GRADE = ["-m", "tools.grade"]  # run from ROOT (cwd=ROOT)
 pytestmark = pytest.mark.grading
-sys.path.insert(0, str(ROOT / "tools"))
 
 # Small limits so that the whole class grades within the bound on 2 cores; the honest
 # notebooks' slowest cell takes about a second.
@@ -34,7 +33,7 @@ CANARY = "SMALLPERT_CANARY_7f3a"
 
 
 def bwrap_works() -> bool:
-    import grade_sandbox
+    from tools import grade_sandbox
 
     return grade_sandbox.bwrap_path() is not None
 
@@ -228,8 +227,8 @@ def graded(tmp_path_factory):
                                             ROOT / "lib" / "smallpert" / "__init__.py"]}
     env = dict(os.environ, **{CANARY: "leaked"})
     t0 = time.monotonic()
-    r = subprocess.run([sys.executable, str(GRADE), str(subs), str(grades), "--roster", str(roster), *LIMITS],
-                       capture_output=True, text=True, timeout=TIME_BOUND + 120, env=env)
+    r = subprocess.run([sys.executable, *GRADE, str(subs), str(grades), "--roster", str(roster), *LIMITS],
+                       cwd=ROOT, capture_output=True, text=True, timeout=TIME_BOUND + 120, env=env)
     elapsed = time.monotonic() - t0
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader(open(grades)))
@@ -237,8 +236,8 @@ def graded(tmp_path_factory):
     fb = {p.name: p.read_text() for p in (base / "grades-feedback").iterdir()}
     # a second run resumes from the journal: nothing is executed again
     t1 = time.monotonic()
-    r2 = subprocess.run([sys.executable, str(GRADE), str(subs), str(grades), "--roster", str(roster), *LIMITS],
-                        capture_output=True, text=True, timeout=120)
+    r2 = subprocess.run([sys.executable, *GRADE, str(subs), str(grades), "--roster", str(roster), *LIMITS],
+                        cwd=ROOT, capture_output=True, text=True, timeout=120)
     return dict(rows=rows, students=students, feedback=fb, elapsed=elapsed, stdout=r.stdout, stderr=r.stderr,
                 protected={p: p.read_bytes() == b for p, b in protected.items()}, rerun=r2,
                 rerun_s=time.monotonic() - t1, csv_text=grades.read_text() + (base / "grades-students.csv").read_text(),
@@ -399,7 +398,7 @@ def test_rerun_resumes_from_the_journal(graded):
 # --- fast checks, no class to grade -------------------------------------------------------------------
 
 def test_csv_cells_escaped():
-    import grade
+    from tools import grade
 
     assert [grade.cell(v) for v in ("=2+3", "+1", "-x", "@a", "ok", 1.5)] == ["'=2+3", "'+1", "'-x", "'@a", "ok", 1.5]
 
@@ -407,14 +406,14 @@ def test_csv_cells_escaped():
 @pytest.mark.parametrize("sid, words", [("", "empty"), ("default", "default"), ("x" * 70, "70 characters"),
                                         ("=2+3", "characters other"), ("s001", None)])
 def test_ids_refused_with_reason(sid, words):
-    import grade
+    from tools import grade
 
     why = grade.id_problem(sid)
     assert (why is None) if words is None else (words in why)
 
 
 def test_layouts():
-    import grade
+    from tools import grade
 
     assert grade.place(Path("s001/ex16-6/mywork.ipynb"), {}) == dict(layout="nbgrader", student_id="s001",
                                                                        exercise="ex16-6")
@@ -424,7 +423,7 @@ def test_layouts():
 
 
 def test_tampered_autograder_file_refused(tmp_path, monkeypatch):
-    import grade
+    from tools import grade
 
     d = tmp_path / "autograder"
     d.mkdir()
@@ -440,14 +439,14 @@ def test_tampered_autograder_file_refused(tmp_path, monkeypatch):
 
 
 def test_forbidden_calls_scanned():
-    import grade
+    from tools import grade
 
     bad = grade.forbidden_calls("import subprocess\nx = eval('1')\ny = check._refs()\nz = abs(-1)")
     assert bad == [".\u005frefs", "_refs()", "eval()", "import subprocess"]
 
 
 def test_parse_export_rejects_malformed():
-    import grade_sandbox as gs
+    from tools import grade_sandbox as gs
     import numpy as np
 
     good = dict(dtype="<f8", shape=[2], data="AAAAAAAA8D8AAAAAAAAAQA==")
@@ -460,16 +459,16 @@ def test_parse_export_rejects_malformed():
 
 def test_refuses_without_sandbox(tmp_path):
     env = {"PATH": str(tmp_path), "HOME": str(tmp_path)}
-    r = subprocess.run([sys.executable, str(GRADE), str(ROOT / "book" / "homework" / "student"), str(tmp_path / "g.csv")],
-                       capture_output=True, text=True, env=env)
+    r = subprocess.run([sys.executable, *GRADE, str(ROOT / "book" / "homework" / "student"), str(tmp_path / "g.csv")],
+                       cwd=ROOT, capture_output=True, text=True, env=env)
     assert r.returncode == 2
     assert "refusing to grade" in r.stderr and "UNSAFE=1" in r.stderr
     assert not (tmp_path / "g.csv").exists()
 
 
 def test_refuses_without_cgroup(tmp_path, monkeypatch, capsys):
-    import grade
-    import grade_sandbox as gs
+    from tools import grade
+    from tools import grade_sandbox as gs
 
     if not bwrap_works():
         pytest.skip("no bubblewrap")
@@ -487,7 +486,7 @@ def test_gradebook_flags_duplicates_and_escapes(tmp_path):
     formula; a student without submissions keeps an empty cell, not a zero."""
     import argparse
 
-    import grade
+    from tools import grade
 
     def res(rel, sid, ex, pts):
         return dict(rel=rel, student_id=sid, exercise=ex, flags=[], code="",

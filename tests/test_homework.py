@@ -31,9 +31,8 @@ from smallpert.course.homework import (ANSWERS, EXERCISES, N_VARIANTS, Checker, 
                                 variant_index)
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
-import grade  # noqa: E402
-import homework_reference as ref  # noqa: E402
+from tools import grade  # noqa: E402
+from tools import homework_reference as ref  # noqa: E402
 
 pytestmark = pytest.mark.grading
 RELEASE = ROOT / "book" / "homework" / "student"
@@ -187,8 +186,8 @@ def test_release_graded_without_running(tmp_path):
     for p in RELEASE.glob("*.ipynb"):
         (subs / p.name).write_text(p.read_text().replace('STUDENT_ID = \\"\\"', 'STUDENT_ID = \\"s000042\\"'))
     out = tmp_path / "z.csv"
-    r = subprocess.run([sys.executable, str(ROOT / "tools" / "grade.py"), str(subs), str(out), "--unsafe"],
-                       capture_output=True, text=True, timeout=300)
+    r = subprocess.run([sys.executable, "-m", "tools.grade", str(subs), str(out), "--unsafe"],
+                       cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     lines = out.read_text().splitlines()
     assert lines[0].startswith("notebook,exercise,student_id,variant,test,points,max_points")
@@ -427,8 +426,8 @@ def test_failed_check_in_a_real_kernel_is_one_message_and_run_all_goes_on():
 def test_build_byte_identical_and_incremental(tmp_path):
     """One exercise rebuilt into a scratch folder equals the committed files; a second run
     is a no-op."""
-    cmd = [sys.executable, str(ROOT / "tools" / "homework.py"), "ex16-6", "--out", str(tmp_path)]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    cmd = [sys.executable, "-m", "tools.homework", "ex16-6", "--out", str(tmp_path)]
+    r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     for kind, ext in (("student", "ipynb"), ("solutions", "ipynb"), ("autograder", "json"), ("checks", "json")):
         assert (tmp_path / kind / f"ex16-6.{ext}").read_bytes() == \

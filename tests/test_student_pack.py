@@ -5,14 +5,12 @@ Marked ``grading`` (``make test-grading``)."""
 
 import importlib
 import re
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 pytestmark = pytest.mark.grading
 
 # references that take well under a second each (ex16-1, -3 and -5 integrate or sweep, several s)
@@ -22,7 +20,7 @@ IDS = ("s123", "u9876")
 
 @pytest.fixture(scope="module")
 def pack(tmp_path_factory):
-    import student_pack
+    from tools import student_pack
 
     out = tmp_path_factory.mktemp("pack") / "student-pack"
     assert student_pack.main(["--out", str(out)]) == 0
@@ -77,7 +75,7 @@ def test_no_solution_code(pack):
 
 def reference_module():
     try:
-        return importlib.import_module("homework_reference")  # tools/ (issue 20's split)
+        return importlib.import_module("tools.homework_reference")  # tools/ (issue 20's split)
     except ImportError:
         return importlib.import_module("smallpert.course.homework")
 
@@ -130,7 +128,7 @@ def test_no_reference_value_in_the_book(pack, references):
 
 def test_check_catches_a_planted_solution():
     """The build's own check can fail: a solution notebook or a master slipped in is refused."""
-    import student_pack
+    from tools import student_pack
 
     assert student_pack.check({"homework/ex16-1.ipynb": b"ok"}) == []
     assert student_pack.check({"book/homework/solutions/ex16-1.ipynb": b"{}"})

@@ -66,11 +66,9 @@ def budget(what: str, value: float, limit: float, unit: str) -> None:
 
 def script_env(scratch: Path) -> dict:
     """The chapter kernels' own environment (tools/kernel_state.py), non-interactive plots."""
-    from kernel_state import kernel_env  # tools/ is on the path: this file runs as a script
+    from .kernel_state import kernel_env
 
-    env = kernel_env(ROOT, scratch)
-    env["MPLBACKEND"] = "Agg"
-    return env
+    return kernel_env(ROOT, scratch, backend="Agg")
 
 
 def to_scripts(names, folder: Path) -> dict[str, Path]:
@@ -144,8 +142,8 @@ def main() -> int:
     if sym:
         cache = ROOT / ".cache"
         shutil.rmtree(cache, ignore_errors=True)
-        _, cold_out = sh([PY, "tools/build.py", *sym])
-        _, warm_out = sh([PY, "tools/build.py", *sym])
+        _, cold_out = sh([PY, "-m", "tools.build", *sym])
+        _, warm_out = sh([PY, "-m", "tools.build", *sym])
         cold, warm = build_times(cold_out), build_times(warm_out)
         print("\nsymbolic chapters: derivation cache cold vs warm (s)")
         for n in sym:
@@ -154,7 +152,7 @@ def main() -> int:
     # 5. parameter sweep benchmark
     sweep = ROOT / "tools" / "bench_sweep.py"
     if sweep.is_file():
-        _, out = sh([PY, str(sweep)])
+        _, out = sh([PY, "-m", "tools.bench_sweep"])
         print("\n" + out.strip())
     return 0
 
@@ -165,9 +163,9 @@ def homework_times() -> None:
     grading tests (test-grading, budget about 60 s)."""
     solutions = sorted((ROOT / "book/homework/solutions").glob("*.ipynb"))
     with tempfile.TemporaryDirectory() as tmp:
-        build, _ = sh([PY, "tools/homework.py", "--all", "--out", str(Path(tmp) / "hw")])
-        boxed, _ = sh([PY, "tools/grade.py", "--restart", "book/homework/solutions", str(Path(tmp) / "a.csv")])
-        bare, _ = sh([PY, "tools/grade.py", "--restart", "--no-sandbox", "book/homework/solutions",
+        build, _ = sh([PY, "-m", "tools.homework", "--all", "--out", str(Path(tmp) / "hw")])
+        boxed, _ = sh([PY, "-m", "tools.grade", "--restart", "book/homework/solutions", str(Path(tmp) / "a.csv")])
+        bare, _ = sh([PY, "-m", "tools.grade", "--restart", "--no-sandbox", "book/homework/solutions",
                       str(Path(tmp) / "b.csv")])
     tests, tout = sh(["make", "-s", "test-grading"], env={k: v for k, v in os.environ.items() if k != "CI"})
     summary = [line for line in tout.splitlines() if re.search(r"\d+ passed", line)]

@@ -12,7 +12,7 @@ model, three ways in one run:
    from the data at every point.
 
 Prints a small table (best of ``--repeat`` runs for 1 and 3; one run for 2, which is slow)
-and checks that the three agree. Usage: ``python tools/bench_sweep.py [--points N]``.
+and checks that the three agree. Usage: ``python -m tools.bench_sweep [--points N]``.
 """
 
 from __future__ import annotations

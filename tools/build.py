@@ -1,8 +1,8 @@
 """Build the book: execute the stale chapters into ``book/notebooks`` from one process.
 
-    python tools/build.py            # execute the chapters whose inputs or outputs changed
-    python tools/build.py --all      # execute every chapter (``make rebuild``)
-    python tools/build.py NAME ...   # execute these chapters (names or paths)
+    python -m tools.build            # execute the chapters whose inputs or outputs changed
+    python -m tools.build --all      # execute every chapter (``make rebuild``)
+    python -m tools.build NAME ...   # execute these chapters (names or paths)
 
 A chapter is stale when the build has no record of it (a fresh clone), when the content of
 one of its inputs changed (the chapter source, the build's own files, and every
@@ -33,7 +33,6 @@ from __future__ import annotations
 
 import argparse
 import asyncio
-import hashlib
 import json
 import os
 import re
@@ -44,30 +43,19 @@ import threading
 import time
 from pathlib import Path
 
-from kernel_state import WARMUP, kernel_env, number_like_a_fresh_kernel, reset_code
+from smallpert.hashing import entries_digest, file_digest, listing_digest
 
-ROOT = CHAPTERS = BOOK = NOTEBOOKS = STAGING = STATE = None  # set by set_root()
+from .kernel_state import WARMUP, kernel_env, number_like_a_fresh_kernel, reset_code
+from .project import Project
+
 KINDS = ("figures", "tables")  # a chapter's output folders, book/<kind>/<chapter>
 
-
-def set_root(root: Path) -> None:
-    """Point the build at a project tree (the one this file is in, or ``--root`` for tests)."""
-    global ROOT, CHAPTERS, BOOK, NOTEBOOKS, STAGING, STATE
-    ROOT = Path(root).resolve()
-    CHAPTERS = ROOT / "chapters"
-    BOOK = ROOT / "book"
-    NOTEBOOKS = BOOK / "notebooks"
-    STAGING = BOOK / ".staging"
-    STATE = BOOK / ".build-state.json"
-
-
-set_root(Path(__file__).resolve().parents[1])
 # nbformat validates notebooks with jsonschema, whose optional "iri" format checker
 # (rfc3987_syntax, installed as a dependency of jupyter's packages) compiles a grammar for
 # about 2 s when imported. Notebook schemas use no IRI format, so the build goes without it.
 sys.modules.setdefault("rfc3987_syntax", None)
 # Inputs of every chapter besides the ones its kernel reports.
-COMMON_INPUTS = ["matplotlibrc", "environment.txt", "tools/build.py", "tools/kernel_state.py"]
+COMMON_INPUTS = ["matplotlibrc", "environment.txt", "tools/build.py", "tools/kernel_state.py", "tools/project.py"]
 # Folders whose files a kernel may report as loaded: hashed up front, before any chapter runs.
 INPUT_DIRS = ["lib", "data"]
 JOBS = 2
@@ -93,43 +81,35 @@ def checkpoint(step: str) -> None:
         os.kill(os.getpid(), signal.SIGKILL)
 
 
-def sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
-
-
-def rel(path) -> str:
-    p = Path(path).resolve()
-    try:
-        return str(p.relative_to(ROOT))
-    except ValueError:
-        return str(p)
-
-
 class Hashes(dict):
-    """Content hashes of project files by relative path, each file read once per run. A
-    folder (one a chapter listed, e.g. the Data and sources page) hashes as the list of the
-    files in it, so adding or removing a file makes the chapter stale."""
+    """Content hashes (smallpert.hashing) of one project's files by relative path, each file
+    read once per run. A folder (one a chapter listed, e.g. the Data and sources page) hashes
+    as the list of the files in it, so adding or removing a file makes the chapter stale."""
+
+    def __init__(self, root: Path):
+        super().__init__()
+        self.root = root
 
     def of(self, f: str) -> str | None:
         if f not in self:
-            p = ROOT / f
+            p = self.root / f
             if p.is_file():
-                self[f] = sha256(p)
+                self[f] = file_digest(p)
             elif p.is_dir():
-                names = sorted(str(q.relative_to(p)) for q in p.rglob("*")
-                               if q.is_file() and "__pycache__" not in q.parts)
-                self[f] = hashlib.sha256("\0".join(names).encode()).hexdigest()
+                self[f] = listing_digest(str(q.relative_to(p)) for q in p.rglob("*")
+                                         if q.is_file() and "__pycache__" not in q.parts)
             else:
                 self[f] = None
         return self[f]
 
 
-def snapshot() -> Hashes:
+def snapshot(project: Project) -> Hashes:
     """Hash every file a chapter can depend on, now, before anything executes."""
-    hashes = Hashes()
-    files = [*(p.relative_to(ROOT) for p in CHAPTERS.glob("*.md")), *COMMON_INPUTS]
+    root = project.root
+    hashes = Hashes(root)
+    files = [*(p.relative_to(root) for p in project.chapters.glob("*.md")), *COMMON_INPUTS]
     for d in INPUT_DIRS:
-        files += [p.relative_to(ROOT) for p in (ROOT / d).rglob("*")
+        files += [p.relative_to(root) for p in (root / d).rglob("*")
                   if "__pycache__" not in p.parts]
     for f in files:
         hashes.of(str(f))
@@ -138,35 +118,31 @@ def snapshot() -> Hashes:
 
 def outputs_digest(base: Path, name: str) -> str:
     """One hash over a chapter's notebook, figures and tables under ``base`` (book/ or staging)."""
-    h = hashlib.sha256()
     files = [base / "notebooks" / f"{name}.ipynb"]
     for kind in KINDS:
         files += sorted(p for p in (base / kind / name).rglob("*") if p.is_file())
-    for p in files:
-        if p.is_file():
-            h.update(f"{p.relative_to(base)}\0{sha256(p)}\0".encode())
-    return h.hexdigest()
+    return entries_digest((str(p.relative_to(base)), file_digest(p)) for p in files if p.is_file())
 
 
-def load_state() -> dict:
+def load_state(project: Project) -> dict:
     try:
-        return json.loads(STATE.read_text())
+        return json.loads(project.state.read_text())
     except (OSError, ValueError):
         return {}
 
 
-def save_state(state: dict) -> None:
-    STATE.parent.mkdir(parents=True, exist_ok=True)
-    tmp = STATE.with_suffix(".tmp")
+def save_state(project: Project, state: dict) -> None:
+    project.state.parent.mkdir(parents=True, exist_ok=True)
+    tmp = project.state.with_suffix(".tmp")
     tmp.write_text(json.dumps(state, indent=1, sort_keys=True))
-    os.replace(tmp, STATE)
+    os.replace(tmp, project.state)
 
 
 def chapter_inputs(name: str, deps: list[str], hashes: Hashes) -> dict[str, str | None]:
     return {f: hashes.of(f) for f in sorted({f"chapters/{name}.md", *COMMON_INPUTS, *deps})}
 
 
-def is_stale(name: str, state: dict, hashes: Hashes) -> str | None:
+def is_stale(project: Project, name: str, state: dict, hashes: Hashes) -> str | None:
     """Why chapter ``name`` must be executed, or None when it is up to date."""
     entry = state.get(name)
     if not entry or "outputs" not in entry:
@@ -174,7 +150,7 @@ def is_stale(name: str, state: dict, hashes: Hashes) -> str | None:
     changed = [f for f, h in entry["inputs"].items() if hashes.of(f) != h]
     if changed:
         return f"changed: {', '.join(changed)}"
-    if outputs_digest(BOOK, name) != entry["outputs"]:
+    if outputs_digest(project.book, name) != entry["outputs"]:
         return "published outputs differ from the recorded ones"
     return None
 
@@ -185,8 +161,8 @@ def is_stale(name: str, state: dict, hashes: Hashes) -> str | None:
 # the state. Every step can be repeated, so a run that finds a COMMIT.json (the previous
 # one was killed while publishing) simply calls publish() again.
 
-def commit(name: str, entry: dict) -> None:
-    stage = STAGING / name
+def commit(project: Project, name: str, entry: dict) -> None:
+    stage = project.staging / name
     record = {"entry": entry, "kinds": [k for k in KINDS if (stage / k / name).is_dir()]}
     tmp = stage / "COMMIT.tmp"
     tmp.write_text(json.dumps(record, sort_keys=True))
@@ -195,11 +171,11 @@ def commit(name: str, entry: dict) -> None:
     checkpoint("committed")
 
 
-def publish(name: str, state: dict) -> None:
-    stage = STAGING / name
+def publish(project: Project, name: str, state: dict) -> None:
+    stage = project.staging / name
     record = json.loads((stage / "COMMIT.json").read_text())
     for kind in KINDS:
-        src, dest, old = stage / kind / name, BOOK / kind / name, stage / "old" / kind
+        src, dest, old = stage / kind / name, project.book / kind / name, stage / "old" / kind
         if src.is_dir():  # not yet moved: swap it in, the old folder aside first
             shutil.rmtree(old, ignore_errors=True)
             if dest.exists():
@@ -212,30 +188,30 @@ def publish(name: str, state: dict) -> None:
         checkpoint(kind)
     src = stage / "notebooks" / f"{name}.ipynb"
     if src.is_file():
-        NOTEBOOKS.mkdir(parents=True, exist_ok=True)
-        os.replace(src, NOTEBOOKS / f"{name}.ipynb")
+        project.notebooks.mkdir(parents=True, exist_ok=True)
+        os.replace(src, project.notebooks / f"{name}.ipynb")
     checkpoint("notebook")
     state[name] = record["entry"]
-    save_state(state)
+    save_state(project, state)
     checkpoint("state")
     shutil.rmtree(stage)
 
 
-def recover(state: dict) -> None:
+def recover(project: Project, state: dict) -> None:
     """Finish what a killed build committed; discard what it had not (under the lock)."""
-    if not STAGING.is_dir():
+    if not project.staging.is_dir():
         return
-    for stage in sorted(STAGING.iterdir()):
+    for stage in sorted(project.staging.iterdir()):
         if (stage / "COMMIT.json").is_file():
-            publish(stage.name, state)
+            publish(project, stage.name, state)
             print(f"build: completed publishing {stage.name} (a previous build was interrupted)")
-    shutil.rmtree(STAGING, ignore_errors=True)
+    shutil.rmtree(project.staging, ignore_errors=True)
 
 
-def read_chapter(name: str):
+def read_chapter(project: Project, name: str):
     import jupytext
 
-    nb = jupytext.read(CHAPTERS / f"{name}.md", fmt="md:myst")
+    nb = jupytext.read(project.chapters / f"{name}.md", fmt="md:myst")
     for i, cell in enumerate(nb.cells):
         cell["id"] = f"cell-{i:03d}"  # stable ids: a rebuild rewrites nothing it need not
     return nb
@@ -266,7 +242,8 @@ class ChapterFailed(Exception):
 class Worker:
     """One kernel that executes chapters in turn (or a fresh one per chapter)."""
 
-    def __init__(self, fresh: bool):
+    def __init__(self, project: Project, fresh: bool):
+        self.project = project
         self.fresh = fresh
         self.km = None
         self.client = None  # the NotebookClient executing a chapter, if any
@@ -287,7 +264,8 @@ class Worker:
 
         self.km = AsyncKernelManager(kernel_name="python3")
         await self.km.start_kernel(extra_arguments=["--IPKernelApp.log_level=ERROR"],
-                                   env=kernel_env(ROOT, STAGING), cwd=str(CHAPTERS))
+                                   env=kernel_env(self.project.root, self.project.staging),
+                                   cwd=str(self.project.chapters))
         warm = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(WARMUP)])
         client = NotebookClient(warm, km=self.km, timeout=TIMEOUT)
         await client.async_execute()
@@ -314,13 +292,14 @@ async def execute_chapter(name: str, worker: Worker, state: dict, hashes: Hashes
     from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
 
     t0 = time.perf_counter()
-    nb = read_chapter(name)
-    stage = STAGING / name
+    project = worker.project
+    nb = read_chapter(project, name)
+    stage = project.staging / name
     shutil.rmtree(stage, ignore_errors=True)
     stage.mkdir(parents=True)
     offset = 0 if worker.fresh else 1
     if not worker.fresh:
-        nb.cells.insert(0, nbformat.v4.new_code_cell(reset_code(CHAPTERS, str(stage)), id="build-reset"))
+        nb.cells.insert(0, nbformat.v4.new_code_cell(reset_code(project.chapters, str(stage)), id="build-reset"))
     nb.cells.append(nbformat.v4.new_code_cell(PROBE, id="build-probe"))
     current = []  # index of the cell executing, for the report of a failure
 
@@ -331,12 +310,12 @@ async def execute_chapter(name: str, worker: Worker, state: dict, hashes: Hashes
     # change the file (nbval merges them too). The kernel logs only errors: its "running
     # over TCP without encryption" warning on every start says nothing about the chapter.
     client = NotebookClient(nb, km=worker.km, timeout=TIMEOUT, kernel_name="python3", record_timing=False,
-                            allow_errors=False, resources={"metadata": {"path": str(CHAPTERS)}},
+                            allow_errors=False, resources={"metadata": {"path": str(project.chapters)}},
                             extra_arguments=["--IPKernelApp.log_level=ERROR"], coalesce_streams=True,
                             on_cell_start=on_cell_start)
     worker.client = client
     try:
-        await client.async_execute(env=kernel_env(ROOT, stage))
+        await client.async_execute(env=kernel_env(project.root, stage))
     except (CellExecutionError, CellTimeoutError, DeadKernelError) as exc:
         shutil.rmtree(stage, ignore_errors=True)
         index = current[0] if current else -1
@@ -357,15 +336,15 @@ async def execute_chapter(name: str, worker: Worker, state: dict, hashes: Hashes
         nb.cells.pop(0)
     probe = nb.cells.pop()
     text = "".join(o.get("text", "") for o in probe.get("outputs", []) if o.get("output_type") == "stream")
-    deps = [rel(f) for f in json.loads(text.strip().splitlines()[-1])]
+    deps = [project.rel(f) for f in json.loads(text.strip().splitlines()[-1])]
     deps = [d for d in deps if not d.startswith("/")]  # only the project's own files
     number_like_a_fresh_kernel(nb)
     clean_notebook(nb)
     (stage / "notebooks").mkdir()
     with open(stage / "notebooks" / f"{name}.ipynb", "w", encoding="utf-8", newline="\n") as fh:
         nbformat.write(nb, fh)
-    commit(name, {"inputs": chapter_inputs(name, deps, hashes), "outputs": outputs_digest(stage, name)})
-    publish(name, state)
+    commit(project, name, {"inputs": chapter_inputs(name, deps, hashes), "outputs": outputs_digest(stage, name)})
+    publish(project, name, state)
     print(f"  executed {name} in {time.perf_counter() - t0:.1f} s", flush=True)
 
 
@@ -397,7 +376,7 @@ def _toc_key(name: str) -> tuple:
 REFERENCE_PAGES = ("notation", "glossary")
 
 
-def book_files(names: list[str]) -> dict[Path, str]:
+def book_files(project: Project, names: list[str]) -> dict[Path, str]:
     """The book-wide files made from every chapter's outputs: book/_toc.yml for `make html`
     (the intro, then three parts: the student's chapters in reading order; the instructors'
     pages — the "What was checked" pages, the appendices of INSTRUCTOR_CHAPTERS, the errata;
@@ -419,18 +398,18 @@ def book_files(names: list[str]) -> dict[Path, str]:
     lines += ["      - file: errata", '  - caption: "Reference"', "    chapters:"]
     lines += [f"      - file: notebooks/{name}" for name in REFERENCE_PAGES if name in names]
     lines += ["      - file: genindex", ""]
-    return {BOOK / "_toc.yml": "\n".join(lines), **errata_files(BOOK, names)}
+    return {project.book / "_toc.yml": "\n".join(lines), **errata_files(project.book, names)}
 
 
-def book_stale(names: list[str]) -> list[str]:
+def book_stale(project: Project, names: list[str]) -> list[str]:
     """What the next build would change besides executing chapters: a journal left by a
     killed build, the outputs of a deleted chapter, a book-wide file out of date."""
     why = []
-    if STAGING.is_dir():
-        why.append(f"book: {rel(STAGING)} left by an interrupted build")
-    why += [f"{nb.stem}: outputs of a deleted chapter" for nb in sorted(NOTEBOOKS.glob("*.ipynb"))
+    if project.staging.is_dir():
+        why.append(f"book: {project.rel(project.staging)} left by an interrupted build")
+    why += [f"{nb.stem}: outputs of a deleted chapter" for nb in sorted(project.notebooks.glob("*.ipynb"))
             if nb.stem not in names]
-    why += [f"book: {rel(path)} out of date" for path, text in book_files(names).items()
+    why += [f"book: {project.rel(path)} out of date" for path, text in book_files(project, names).items()
             if not path.is_file() or path.read_text(encoding="utf-8") != text]
     return why
 
@@ -464,7 +443,7 @@ async def run(names: list[str], state: dict, hashes: Hashes, workers: list[Worke
     return 1 if failures else 0
 
 
-def execute(names: list[str], state: dict, hashes: Hashes, jobs: int, fresh: bool) -> int:
+def execute(project: Project, names: list[str], state: dict, hashes: Hashes, jobs: int, fresh: bool) -> int:
     """Run the chapters; Ctrl-C (or SIGTERM) kills the kernels, cancels the rest, returns 130.
 
     The event loop runs in a second thread so that the signals stay with this one: nbclient
@@ -472,7 +451,7 @@ def execute(names: list[str], state: dict, hashes: Hashes, jobs: int, fresh: boo
     thread (and removes any other on the way out), and its handler interrupts a busy kernel
     before shutting it down, which makes the kernel print tracebacks."""
     loop = asyncio.new_event_loop()
-    workers = [Worker(fresh) for _ in range(min(jobs, len(names)))]
+    workers = [Worker(project, fresh) for _ in range(min(jobs, len(names)))]
     main_task = loop.create_task(run(names, state, hashes, workers))
     status = []
     interrupted = threading.Event()
@@ -514,7 +493,7 @@ def execute(names: list[str], state: dict, hashes: Hashes, jobs: int, fresh: boo
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
-        shutil.rmtree(STAGING, ignore_errors=True)  # unpublished work; nothing here is committed
+        shutil.rmtree(project.staging, ignore_errors=True)  # unpublished work; nothing here is committed
     if interrupted.is_set():  # whatever the killed kernels made the chapters raise
         print("build: interrupted; chapters already published are kept, the others stay stale",
               file=sys.stderr, flush=True)
@@ -531,18 +510,18 @@ def shows_outputs(name: str, state: dict) -> bool:
     return name.startswith("instructors-") or any(f.startswith("book/") for f in inputs)
 
 
-def announce_and_execute(names: list[str], state: dict, hashes: Hashes, args) -> int:
+def announce_and_execute(project: Project, names: list[str], state: dict, hashes: Hashes, args) -> int:
     print(f"build: executing {len(names)} chapter(s), {min(args.jobs, len(names))} at a time: "
           f"{', '.join(names)}", flush=True)
-    return execute(names, state, hashes, args.jobs, args.fresh_kernels)
+    return execute(project, names, state, hashes, args.jobs, args.fresh_kernels)
 
 
-def lock_tree():
+def lock_tree(project: Project):
     """Hold ``book/.build.lock``; wait (saying so) while another build of this tree runs."""
     import fcntl
 
-    BOOK.mkdir(parents=True, exist_ok=True)
-    lock = open(BOOK / ".build.lock", "w")
+    project.book.mkdir(parents=True, exist_ok=True)
+    lock = open(project.book / ".build.lock", "w")
     try:
         fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
@@ -551,72 +530,94 @@ def lock_tree():
     return lock
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def parse_args(argv):
+    parser = argparse.ArgumentParser(prog="python -m tools.build", description=__doc__.splitlines()[0])
     parser.add_argument("chapters", nargs="*", help="chapter names or paths (default: the stale ones)")
     parser.add_argument("--all", action="store_true", help="execute every chapter")
     parser.add_argument("--list", action="store_true", help="only say which chapters are stale")
-    parser.add_argument("--root", type=Path, help="project tree to build (default: this file's)")
+    parser.add_argument("--root", type=Path, help="project tree to build (default: this checkout)")
     parser.add_argument("--jobs", type=int, default=JOBS, help=f"chapters executed at a time (default {JOBS})")
     parser.add_argument("--fresh-kernels", action="store_true",
                         help="one new kernel per chapter instead of one reused kernel per worker")
-    args = parser.parse_args(argv)
-    if args.root:
-        set_root(args.root)
+    return parser.parse_args(argv)
+
+
+def stale_chapters(project: Project, names: list[str], state: dict, hashes: Hashes, say: bool) -> list[str]:
+    """The chapters whose inputs or outputs changed (saying why, with ``say``)."""
+    todo = []
+    for name in names:
+        why = is_stale(project, name, state, hashes)
+        if why:
+            todo.append(name)
+            if say:
+                print(f"{name}: {why}")
+    return todo
+
+
+def build_in_order(project: Project, todo: list[str], names: list[str], state: dict, hashes: Hashes,
+                   args) -> int:
+    """Execute ``todo``. Pages that show what other chapters published (the instructors' checks
+    read their tables) run after those chapters, and again whenever a table they read changed."""
+    status = 0
+    first = [n for n in todo if not shows_outputs(n, state)]
+    later = [n for n in todo if shows_outputs(n, state)]
+    if first:
+        status = announce_and_execute(project, first, state, hashes, args)
+    if status != 0:
+        return status
+    for f in [f for f in hashes if f.startswith("book/")]:
+        del hashes[f]  # what the first chapters published, hashed again
+    if not args.chapters and not args.all:
+        later += [n for n in names if n not in later and shows_outputs(n, state)
+                  and is_stale(project, n, state, hashes)]
+    if later:
+        status = announce_and_execute(project, later, state, hashes, args)
+    return status
+
+
+def tidy_book(project: Project, names: list[str]) -> None:
+    """Notebooks of chapters that no longer exist go away with their figures and tables; the
+    book-wide files (table of contents, errata) are written when they changed."""
+    for nb in project.notebooks.glob("*.ipynb"):
+        if nb.stem not in names:
+            nb.unlink()
+            for kind in KINDS:
+                shutil.rmtree(project.book / kind / nb.stem, ignore_errors=True)
+    for path, text in book_files(project, names).items():
+        write_if_changed(path, text)
+
+
+def main(argv=None) -> int:
+    args = parse_args(argv)
+    project = Project(args.root) if args.root else Project()
     if args.jobs < 1:
         print(f"build: --jobs must be at least 1, got {args.jobs}", file=sys.stderr)
         return 2
-    names = [p.stem for p in sorted(CHAPTERS.glob("*.md"))]
+    names = [p.stem for p in sorted(project.chapters.glob("*.md"))]
     todo = [Path(c).stem for c in args.chapters]
     unknown = sorted(set(todo) - set(names))
     if unknown:
         print(f"build: unknown chapter(s) {unknown}", file=sys.stderr)
         return 2
     # What is stale is decided only by the build that holds the lock (``--list`` only reads).
-    lock = None if args.list else lock_tree()
+    lock = None if args.list else lock_tree(project)
     try:
-        state = {k: v for k, v in load_state().items() if k in names}
+        state = {k: v for k, v in load_state(project).items() if k in names}
         if lock:
-            recover(state)
-        hashes = snapshot()
+            recover(project, state)
+        hashes = snapshot(project)
         if args.all:
             todo = names
         elif not todo:
-            for name in names:
-                why = is_stale(name, state, hashes)
-                if why:
-                    todo.append(name)
-                    if args.list:
-                        print(f"{name}: {why}")
+            todo = stale_chapters(project, names, state, hashes, say=args.list)
         if args.list:
-            for line in book_stale(names):
+            for line in book_stale(project, names):
                 print(line)
             return 0
-        status = 0
-        # Pages that show what other chapters published (the instructors' checks read their
-        # tables): after those chapters, and again whenever a table they read has changed.
-        first = [n for n in todo if not shows_outputs(n, state)]
-        later = [n for n in todo if shows_outputs(n, state)]
-        if first:
-            status = announce_and_execute(first, state, hashes, args)
-        if status == 0:
-            for f in [f for f in hashes if f.startswith("book/")]:
-                del hashes[f]  # what the first chapters published, hashed again
-            if not args.chapters and not args.all:
-                later += [n for n in names if n not in later and shows_outputs(n, state)
-                          and is_stale(n, state, hashes)]
-            if later:
-                status = announce_and_execute(later, state, hashes, args)
+        status = build_in_order(project, todo, names, state, hashes, args)
         if not todo:
             print("build: every chapter is up to date")
-        # Notebooks of chapters that no longer exist go away with their figures and tables.
-        for nb in NOTEBOOKS.glob("*.ipynb"):
-            if nb.stem not in names:
-                nb.unlink()
-                for kind in KINDS:
-                    shutil.rmtree(BOOK / kind / nb.stem, ignore_errors=True)
-        for path, text in book_files(names).items():
-            write_if_changed(path, text)
+        tidy_book(project, names)
         return status
     finally:
         if lock:

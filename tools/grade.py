@@ -1,6 +1,6 @@
 """Grade homework submissions: each notebook's code runs in its own sandbox, the tests here.
 
-    python tools/grade.py SUBMISSIONS GRADES.csv [--roster ROSTER.csv] [--jobs N] [limits]
+    python -m tools.grade SUBMISSIONS GRADES.csv [--roster ROSTER.csv] [--jobs N] [limits]
 
 Identity and exercise (see the README, "For instructors"):
 
@@ -65,9 +65,8 @@ from concurrent.futures import ThreadPoolExecutor
 from contextlib import redirect_stdout
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import grade_sandbox as sandbox  # noqa: E402
-from grade_sandbox import Limits  # noqa: E402,F401 - part of this tool's interface
+from . import grade_sandbox as sandbox
+from .grade_sandbox import Limits  # noqa: F401 - part of this tool's interface
 
 ROOT = Path(__file__).resolve().parents[1]
 AUTOGRADER = ROOT / "book" / "homework" / "autograder"
@@ -136,7 +135,7 @@ def verified_spec(ex: str) -> dict:
             raise Refused(f"unknown exercise {ex!r} (no autograder file {rel(path)})")
         spec = json.loads(path.read_text())
         if master.is_file():
-            import homework as hw
+            from . import homework as hw
 
             from smallpert.course.homework import ANSWERS
 
@@ -154,7 +153,7 @@ def verified_spec(ex: str) -> dict:
             if problems:
                 raise SystemExit(f"grade: {rel(path)} does not match {rel(master)}: "
                                  f"{'; '.join(problems)}. Rebuild it with `make homework` "
-                                 f"(python tools/homework.py --all {ex}) before grading.")
+                                 f"(python -m tools.homework --all {ex}) before grading.")
         _VERIFIED[ex] = spec
         return spec
 
@@ -401,8 +400,7 @@ class Grader:
         bad = sorted(set(forbidden_calls(code, spec.get("forbidden_calls", ()))) - release_calls(ex))
         if bad:
             flags.append("forbidden calls: " + ", ".join(bad))
-        sys.path.insert(0, str(ROOT / "tools"))
-        from homework import code_fingerprint
+        from .homework import code_fingerprint
 
         if code_fingerprint(nb) == spec["release_fingerprint"]:
             status = "submitted unmodified: every test scores zero"

@@ -1,6 +1,6 @@
 """Gradescope autograder packages, one per exercise: ``make gradescope``.
 
-    python tools/gradescope.py [--out DIR] [ex16-N ...]
+    python -m tools.gradescope [--out DIR] [ex16-N ...]
 
 Writes ``book/_build/gradescope/ex16-N.zip`` (outside git). Each zip holds, at its root,
 Gradescope's two required files (https://gradescope-autograders.readthedocs.io/en/latest/specs/):
@@ -34,7 +34,6 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "book" / "_build" / "gradescope"
-sys.path.insert(0, str(ROOT / "tools"))
 
 SETUP = """#!/usr/bin/env bash
 # Gradescope image build (Ubuntu): Python 3.11, bubblewrap, the pinned environment.
@@ -50,6 +49,7 @@ RUN = """#!/usr/bin/env bash
 # Gradescope runs this once per submission, in its own container.
 set -uo pipefail
 PY="${PYTHON:-/autograder/venv/bin/python}"
+export PYTHONPATH="/autograder/source/lib${PYTHONPATH:+:$PYTHONPATH}"  # the library as shipped here
 exec "$PY" /autograder/source/run_gradescope.py "$@"
 """
 
@@ -64,10 +64,8 @@ from pathlib import Path
 
 SOURCE = Path(__file__).resolve().parent
 EXERCISE = "{exercise}"
-sys.path[:0] = [str(SOURCE / "tools"), str(SOURCE / "lib")]
 
-import grade  # noqa: E402
-import grade_sandbox  # noqa: E402
+from tools import grade, grade_sandbox  # this file's folder holds tools/ (and lib/, on PYTHONPATH)
 
 
 def results(score, output, tests):
@@ -129,12 +127,13 @@ if __name__ == "__main__":
 
 
 def files_for(ex: str) -> dict[str, bytes]:
-    import grade
+    from . import grade
 
     grade.verified_spec(ex)  # a tampered autograder file stops the build
     out = {"setup.sh": SETUP.encode(), "run_autograder": RUN.encode(),
            "run_gradescope.py": RUNNER.format(exercise=ex).encode()}
-    picks = [ROOT / "tools" / n for n in ("grade.py", "grade_sandbox.py", "homework.py", "kernel_state.py")]
+    picks = [ROOT / "tools" / n for n in ("__init__.py", "project.py", "grade.py", "grade_sandbox.py", "homework.py",
+                                          "kernel_state.py")]
     picks += [ROOT / "book" / "homework" / "autograder" / f"{ex}.json", ROOT / "book" / "homework" / "student" / f"{ex}.ipynb",
               ROOT / "lib" / "pyproject.toml", ROOT / "matplotlibrc"]
     picks += sorted(p for p in (ROOT / "lib" / "smallpert").rglob("*.py") if "__pycache__" not in p.parts)

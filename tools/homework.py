@@ -1,7 +1,7 @@
 """Build the homework: student release, executed solutions and autograder files.
 
-    python tools/homework.py          # rebuild the exercises whose inputs changed
-    python tools/homework.py --all    # rebuild every exercise
+    python -m tools.homework          # rebuild the exercises whose inputs changed
+    python -m tools.homework --all    # rebuild every exercise
 
 Each master ``chapters/homework/ex16-N.md`` (Jupytext MyST) holds the statement, the
 scaffolds, the solutions (between ``### BEGIN SOLUTION`` / ``### END SOLUTION`` in cells
@@ -35,12 +35,12 @@ import multiprocessing
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from pathlib import Path
 
-from kernel_state import kernel_env, number_like_a_fresh_kernel
+from smallpert.hashing import files_digest
 
-ROOT = Path(__file__).resolve().parents[1]
-MASTERS = ROOT / "chapters" / "homework"
-OUT = ROOT / "book" / "homework"
-STATE = OUT / ".build-state.json"
+from .kernel_state import kernel_env, number_like_a_fresh_kernel
+from .project import Project
+
+KINDS = (("student", "ipynb"), ("solutions", "ipynb"), ("autograder", "json"), ("checks", "json"))
 TEST_HEADER = re.compile(r"^#\s*test:\s*(?P<name>.+?)\s*\((?P<points>\d+(?:\.\d+)?)\s*points?"
                          r"(?:;\s*(?P<each>\d+(?:\.\d+)?)\s+each:\s*(?P<parts>[^)]+))?\)\s*$")
 STUDENT_ID_LINE = re.compile(r"^STUDENT_ID\s*=.*$", re.M)
@@ -48,19 +48,20 @@ DEMO_ID = "instructor-demo"  # the id the executed solutions are shown for (a va
 TIMEOUT = 120
 
 
-def common_inputs() -> list[Path]:
-    files = [Path(__file__), Path(__file__).with_name("kernel_state.py"), Path(__file__).with_name("homework_reference.py"), ROOT / "environment.txt",
-             ROOT / "environment-dev.txt", ROOT / "matplotlibrc"]  # dev: nbgrader makes the release
-    files += sorted((ROOT / "lib" / "smallpert").rglob("*.py"))
-    files += sorted((ROOT / "data").rglob("*.toml"))
+def common_inputs(project: Project) -> list[Path]:
+    """What every exercise is built from besides its master (dev: nbgrader makes the release)."""
+    root = project.root
+    files = [root / "tools" / n for n in ("homework.py", "kernel_state.py", "project.py", "homework_reference.py")]
+    files += [root / "environment.txt", root / "environment-dev.txt", root / "matplotlibrc"]
+    files += sorted((root / "lib" / "smallpert").rglob("*.py"))
+    files += sorted((root / "data").rglob("*.toml"))
     return files
 
 
-def digest(paths) -> str:
-    h = hashlib.sha256()
-    for p in paths:
-        h.update(str(Path(p).relative_to(ROOT)).encode() + b"\0" + Path(p).read_bytes() + b"\0")
-    return h.hexdigest()
+def build_keys(project: Project, masters: list[Path]) -> dict[str, str]:
+    """Each exercise's key: one hash (smallpert.hashing) over its inputs and its master."""
+    common = common_inputs(project)
+    return {p.stem: files_digest([*common, p], project.root) for p in masters}
 
 
 def read_master(path: Path):
@@ -202,12 +203,12 @@ def release(masters: dict, work: Path) -> dict:
     return {ex: nbformat.read(work / "release" / "homework" / f"{ex}.ipynb", as_version=4) for ex in masters}
 
 
-def execute(ex: str, nb) -> None:
+def execute(project: Project, ex: str, nb) -> None:
     from nbclient import NotebookClient
 
-    env = dict(kernel_env(ROOT), MPLBACKEND="module://matplotlib_inline.backend_inline")
+    env = kernel_env(project.root, backend="module://matplotlib_inline.backend_inline")
     client = NotebookClient(nb, timeout=TIMEOUT, kernel_name="python3", record_timing=False, allow_errors=False,
-                            resources={"metadata": {"path": str(MASTERS)}}, coalesce_streams=True,
+                            resources={"metadata": {"path": str(project.masters)}}, coalesce_streams=True,
                             extra_arguments=["--IPKernelApp.log_level=ERROR",
                                              "--InlineBackend.figure_formats=svg"])
     client.execute(env=env)
@@ -220,50 +221,58 @@ def execute(ex: str, nb) -> None:
     number_like_a_fresh_kernel(nb)
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--all", action="store_true", help="rebuild every exercise")
-    ap.add_argument("exercises", nargs="*", help="only these (e.g. ex16-6)")
-    ap.add_argument("--out", type=Path, help="write here instead of book/homework (tests)")
-    args = ap.parse_args(argv)
-    global OUT, STATE
-    if args.out:
-        OUT, STATE = args.out, args.out / ".build-state.json"
-    t0 = time.perf_counter()
-    # ex16-N (Exercises 16.1-16.8) and hw16-N (homework for 16.2-16.6, 16.9), by the number after "16-"
-    masters = sorted([*MASTERS.glob("ex16-*.md"), *MASTERS.glob("hw16-*.md")],
-                     key=lambda p: (int(p.stem.split("-")[1]), p.stem))
-    if args.exercises:
-        unknown = sorted(set(args.exercises) - {p.stem for p in masters})
-        if unknown:
-            print(f"homework: no master chapters/homework/{unknown[0]}.md", file=sys.stderr)
-            return 2
-        masters = [p for p in masters if p.stem in args.exercises]
-    state = json.loads(STATE.read_text()) if STATE.exists() and not args.all else {}
-    common = digest(common_inputs())
-    keys = {p.stem: hashlib.sha256((common + digest([p])).encode()).hexdigest() for p in masters}
-    stale = [p for p in masters if state.get(p.stem) != keys[p.stem] or not all(
-        (OUT / kind / f"{p.stem}.{ext}").exists() for kind, ext in
-        (("student", "ipynb"), ("solutions", "ipynb"), ("autograder", "json"), ("checks", "json")))]
-    if not stale:
-        print("homework: up to date")
-        return 0
+def find_masters(project: Project) -> list[Path]:
+    """ex16-N (Exercises 16.1-16.8) and hw16-N (homework for 16.2-16.6, 16.9), by the number
+    after "16-"."""
+    return sorted([*project.masters.glob("ex16-*.md"), *project.masters.glob("hw16-*.md")],
+                  key=lambda p: (int(p.stem.split("-")[1]), p.stem))
+
+
+def is_built(project: Project, ex: str) -> bool:
+    return all((project.homework / kind / f"{ex}.{ext}").exists() for kind, ext in KINDS)
+
+
+def write_check_tables(project: Project, exercises: list[str]) -> Path:
+    """The self-checks' hash tables (tools/homework_reference.py), in two processes (the
+    references are Python-bound), the slowest (16.5's 40 nonlinear flights) first."""
+    from . import homework_reference
+
+    checks = project.homework / "checks"
+    checks.mkdir(parents=True, exist_ok=True)
+    order = sorted(exercises, key=lambda ex: (ex != "ex16-5", ex))
+    with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("fork")) as pool:
+        tables = dict(zip(order, pool.map(homework_reference.table, order), strict=True))
+    for ex, tab in tables.items():
+        (checks / f"{ex}.json").write_text(json.dumps(tab, indent=0, sort_keys=True) + "\n")
+    return checks
+
+
+def write_exercise(project: Project, ex: str, nb, released) -> None:
+    """The release, the executed solution and the autograder file of one exercise."""
+    from smallpert.course.homework import ANSWERS
+
+    out = project.homework
+    student = clean(released, outputs=False)
+    # the kernel's language_info, as the executed solution got it: JupyterLab writes it into
+    # a notebook that lacks it when the kernel starts, and the tab would show as modified
+    if "language_info" in nb.metadata:
+        student.metadata["language_info"] = json_copy_dict(nb.metadata["language_info"])
+    write_nb(student, out / "student" / f"{ex}.ipynb")
+    write_nb(clean(nb, outputs=True), out / "solutions" / f"{ex}.ipynb")
+    grader = dict(exercise=ex, answers=list(ANSWERS[ex]), release_fingerprint=code_fingerprint(student),
+                  tests=tests_of(nb))
+    (out / "autograder").mkdir(parents=True, exist_ok=True)
+    (out / "autograder" / f"{ex}.json").write_text(json.dumps(grader, indent=1, sort_keys=True) + "\n")
+
+
+def build(project: Project, stale: list[Path]) -> None:
+    """Release, execute and write the ``stale`` exercises."""
     nbs = {p.stem: read_master(p) for p in stale}
     for p in stale:
         hints_are_html(p, nbs[p.stem])
         nbs[p.stem].cells.insert(1, points_cell(nbs[p.stem]))
     # the self-checks' hash tables first: the solutions' checks read them
-    import homework_reference
-
-    checks = OUT / "checks"
-    checks.mkdir(parents=True, exist_ok=True)
-    # two processes (the references are Python-bound); the slowest (16.5's 40 nonlinear flights) first
-    order = sorted(nbs, key=lambda ex: (ex != "ex16-5", ex))
-    with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("fork")) as pool:
-        tables = dict(zip(order, pool.map(homework_reference.table, order), strict=True))
-    for ex, tab in tables.items():
-        (checks / f"{ex}.json").write_text(json.dumps(tab, indent=0, sort_keys=True) + "\n")
-    os.environ["SMALLPERT_HOMEWORK_CHECKS"] = str(checks)
+    os.environ["SMALLPERT_HOMEWORK_CHECKS"] = str(write_check_tables(project, list(nbs)))
     with tempfile.TemporaryDirectory(prefix="homework-") as work:
         released = release({ex: clean(json_copy(nb), outputs=False) for ex, nb in nbs.items()}, Path(work))
     for nb in nbs.values():
@@ -271,24 +280,37 @@ def main(argv=None) -> int:
             if c.get("cell_type") == "code":
                 c.source = STUDENT_ID_LINE.sub(lambda m: m[0].replace('""', f'"{DEMO_ID}"', 1), c.source)
     with ThreadPoolExecutor(max_workers=2) as pool:
-        list(pool.map(lambda ex: execute(ex, nbs[ex]), nbs))
+        list(pool.map(lambda ex: execute(project, ex, nbs[ex]), nbs))
     for ex, nb in nbs.items():
-        student = clean(released[ex], outputs=False)
-        # the kernel's language_info, as the executed solution got it: JupyterLab writes it into
-        # a notebook that lacks it when the kernel starts, and the tab would show as modified
-        if "language_info" in nb.metadata:
-            student.metadata["language_info"] = json_copy_dict(nb.metadata["language_info"])
-        write_nb(student, OUT / "student" / f"{ex}.ipynb")
-        write_nb(clean(nb, outputs=True), OUT / "solutions" / f"{ex}.ipynb")
-        from smallpert.course.homework import ANSWERS
-
-        grader = dict(exercise=ex, answers=list(ANSWERS[ex]), release_fingerprint=code_fingerprint(student),
-                      tests=tests_of(nb))
-        (OUT / "autograder").mkdir(parents=True, exist_ok=True)
-        (OUT / "autograder" / f"{ex}.json").write_text(json.dumps(grader, indent=1, sort_keys=True) + "\n")
-        state[ex] = keys[ex]
+        write_exercise(project, ex, nb, released[ex])
         print(f"homework: {ex} built")
-    STATE.write_text(json.dumps(dict(sorted(state.items())), indent=1) + "\n")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m tools.homework", description=__doc__.splitlines()[0])
+    ap.add_argument("--all", action="store_true", help="rebuild every exercise")
+    ap.add_argument("exercises", nargs="*", help="only these (e.g. ex16-6)")
+    ap.add_argument("--out", type=Path, help="write here instead of book/homework (tests)")
+    args = ap.parse_args(argv)
+    project = Project(homework=args.out)
+    t0 = time.perf_counter()
+    masters = find_masters(project)
+    if args.exercises:
+        unknown = sorted(set(args.exercises) - {p.stem for p in masters})
+        if unknown:
+            print(f"homework: no master chapters/homework/{unknown[0]}.md", file=sys.stderr)
+            return 2
+        masters = [p for p in masters if p.stem in args.exercises]
+    path = project.homework_state
+    state = json.loads(path.read_text()) if path.exists() and not args.all else {}
+    keys = build_keys(project, masters)
+    stale = [p for p in masters if state.get(p.stem) != keys[p.stem] or not is_built(project, p.stem)]
+    if not stale:
+        print("homework: up to date")
+        return 0
+    build(project, stale)
+    state.update({p.stem: keys[p.stem] for p in stale})
+    path.write_text(json.dumps(dict(sorted(state.items())), indent=1) + "\n")
     print(f"homework: {len(stale)} exercise(s) in {time.perf_counter() - t0:.1f} s")
     return 0
 

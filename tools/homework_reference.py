@@ -11,15 +11,11 @@ from __future__ import annotations
 
 import hashlib
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "lib"))
-
-from smallpert.course import homework as hw# noqa: E402
-from smallpert.course.homework import (ANSWERS, N_VARIANTS, T_DOUBLET, T_LAT, T_RELEASE, cell_key,  # noqa: E402
+from smallpert.course import homework as hw
+from smallpert.course.homework import (ANSWERS, N_VARIANTS, T_DOUBLET, T_LAT, T_RELEASE, cell_key,
                                 entries, entry_hash, flight_condition, variant)
 
 

@@ -1,5 +1,6 @@
 """A reused kernel made to look fresh: shared by the build (tools/build.py), the homework
-release (tools/homework.py) and nbval's warm kernels (tests/nbval_kernels.py).
+release (tools/homework.py) and nbval's warm kernels (tests/nbval_kernels.py); and the one
+definition of their environment (:func:`kernel_env`), which make bench's plain scripts use too.
 
 Starting a kernel and importing numpy, scipy, python-control, sympy and matplotlib costs
 about 3 s, more than many chapters take to run. So a kernel is started once, warmed up
@@ -25,27 +26,38 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["WARMUP", "kernel_env", "reset_code", "number_like_a_fresh_kernel"]
+__all__ = ["FIXED_ENV", "WARMUP", "kernel_env", "reset_code", "number_like_a_fresh_kernel"]
 
 
-def kernel_env(root: Path, book_dir=None) -> dict:
-    """The environment of a chapter's kernel: outputs to ``book_dir`` (if given), the
-    project's matplotlibrc, fixed hash seed and dates, single-threaded BLAS (the same
-    floating-point reductions on every run), and the tree's own library first on the path."""
+# The fixed part of every environment the pack's code runs in: the chapters' kernels (the
+# build, nbval, the homework), the plain scripts of make bench, and make itself (the
+# Makefile exports the same values; tests/tools/test_environment.py compares them): fixed
+# hash seed and dates, single-threaded BLAS (the same floating-point reductions on every
+# run), no debugger warning. MATPLOTLIBRC (the project's matplotlibrc) is added per tree.
+FIXED_ENV = {
+    "SOURCE_DATE_EPOCH": "0",
+    "PYTHONHASHSEED": "0",
+    "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+    "PYDEVD_DISABLE_FILE_VALIDATION": "1",
+}
+
+
+def kernel_env(root: Path, book_dir=None, backend: str | None = None) -> dict:
+    """The environment of a chapter's kernel or script: outputs to ``book_dir`` (if given),
+    the project's matplotlibrc, :data:`FIXED_ENV`, the tree's own library first on the path,
+    and matplotlib's ``backend`` (``MPLBACKEND``) if given, else the kernel's own (inline)."""
     env = dict(os.environ)
     if book_dir is not None:
         env["SMALLPERT_BOOK_DIR"] = str(book_dir)
-    env.update({
-        "MATPLOTLIBRC": str(root / "matplotlibrc"),
-        "SOURCE_DATE_EPOCH": "0",
-        "PYTHONHASHSEED": "0",
-        "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
-        "PYDEVD_DISABLE_FILE_VALIDATION": "1",
-    })
+    env.update(FIXED_ENV)
+    env["MATPLOTLIBRC"] = str(root / "matplotlibrc")
     env.pop("MPLBACKEND", None)
+    if backend is not None:
+        env["MPLBACKEND"] = backend
     if (root / "lib" / "smallpert").is_dir():  # the built tree's own library, whatever is installed
         env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(root / "lib"), env.get("PYTHONPATH")]))
     return env
+
 
 WARMUP = """\
 import sys as _sys, warnings as _warnings

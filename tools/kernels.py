@@ -1,7 +1,7 @@
 """Which numerical kernels this process runs: numpy's CPU dispatch and OpenBLAS's core.
 
-    python tools/kernels.py                  # print them
-    python tools/kernels.py --expect-forced  # and check that .ci/run's forcing took effect
+    python -m tools.kernels                  # print them
+    python -m tools.kernels --expect-forced  # and check that .ci/run's forcing took effect
 
 OpenBLAS (numpy's and scipy's copies) chooses its kernels per CPU unless OPENBLAS_CORETYPE
 names one; numpy 2.4 dispatches per CPU to its X86_V3 (AVX2), X86_V4, AVX512_ICL and

@@ -7,7 +7,7 @@ each chapter starts a page, displays and tables wider than the page are scaled t
 Chromium prints it (print style sheet book/_ext/static/print.css; page numbers in the
 footer, PDF bookmarks from the headings).
 
-    python tools/pdf.py SINGLEHTML_DIR OUTPUT.pdf
+    python -m tools.pdf SINGLEHTML_DIR OUTPUT.pdf
 """
 
 from __future__ import annotations

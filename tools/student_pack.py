@@ -1,6 +1,6 @@
 """Build the student distribution: the book, the library and the homework release, nothing else.
 
-    python tools/student_pack.py [--out DIR]      # make student-pack
+    python -m tools.student_pack [--out DIR]      # make student-pack
 
 Writes ``book/_build/student-pack/`` and ``book/_build/student-pack.tar.gz`` (outside git;
 byte-identical for the same commit: sorted members, fixed times and owners). It holds

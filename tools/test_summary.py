@@ -1,6 +1,6 @@
 """The closing lines of ``make test``: what every step counted, summed, from their JUnit files.
 
-    python tools/test_summary.py REPORTS_DIR STEP ...
+    python -m tools.test_summary REPORTS_DIR STEP ...
 
 Each step of ``make test`` (test-suite, test-build, test-grading, test-browser, test-pdf)
 runs pytest with ``--junitxml=REPORTS_DIR/<step>.xml``. A step that is missing its file did

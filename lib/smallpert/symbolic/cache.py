@@ -3,7 +3,7 @@
 sympy is slow, and several chapters re-run the same derivations; :func:`cached` stores
 a derivation's result on disk the first time and reads it back afterwards.
 
-Key. The key of a result is a SHA-256 hash of: the source text of every module of
+Key. The key of a result is a hash (:mod:`smallpert.hashing`'s rule) of: the source text of every module of
 ``smallpert.symbolic`` that produces derivations (all but ``printed.py`` and ``render.py``,
 which only hold the printed forms and the display/check helpers) - so any change in the code
 that produces a derivation, or in the code it calls, invalidates it -, the sympy version, the
@@ -26,13 +26,13 @@ from __future__ import annotations
 
 import ast
 import functools
-import hashlib
 import json
 import os
 from pathlib import Path
 
 import sympy as sp
 
+from ..hashing import entries_digest, file_digest, text_digest
 from ..paths import cache_dir
 
 __all__ = ["cached", "code_hash", "dumps", "loads", "safe_parse"]
@@ -41,21 +41,15 @@ __all__ = ["cached", "code_hash", "dumps", "loads", "safe_parse"]
 _NOT_PRODUCERS = {"printed.py", "render.py"}
 
 
-
-
 @functools.lru_cache(maxsize=1)
 def code_hash() -> str:
-    """Hash of the sources of every module of this package, and of the sympy version."""
-    h = hashlib.sha256()
-    h.update(sp.__version__.encode())
+    """Hash of the sources of every module of this package, and of the sympy version
+    (:mod:`smallpert.hashing`'s rule: one entry per file, named by its file name)."""
     here = Path(__file__).resolve().parent
     # the derivations here and the rigid-body model that caches its sympy forms (nonlinear/)
-    for path in [*sorted(here.glob("*.py")), here.parent / "nonlinear" / "rigid_body_model.py"]:
-        if path.name in _NOT_PRODUCERS:
-            continue
-        h.update(path.name.encode())
-        h.update(path.read_bytes())
-    return h.hexdigest()
+    paths = [*sorted(here.glob("*.py")), here.parent / "nonlinear" / "rigid_body_model.py"]
+    return entries_digest([("sympy", sp.__version__),
+                           *((p.name, file_digest(p)) for p in paths if p.name not in _NOT_PRODUCERS)])
 
 
 # --- serialization -------------------------------------------------------------------------
@@ -158,11 +152,8 @@ def safe_parse(text: str):
 
 # --- the decorator ---------------------------------------------------------------------------
 def _key(func, args, kwargs) -> str:
-    h = hashlib.sha256()
-    h.update(code_hash().encode())
-    h.update(f"{func.__module__}.{func.__qualname__}".encode())
-    h.update(repr((args, sorted(kwargs.items()))).encode())
-    return h.hexdigest()
+    return entries_digest([("code", code_hash()), ("function", f"{func.__module__}.{func.__qualname__}"),
+                           ("arguments", text_digest(repr((args, sorted(kwargs.items())))))])
 
 
 def cached(func):
