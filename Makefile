@@ -69,7 +69,7 @@ $(DEV_STAMP): $(ENV_STAMP) environment-dev.txt
 
 # One Python process executes every stale chapter. tools/build.py decides which, by content
 # hashes of what each chapter really loaded and of what it published. When make reads this
-# file for `make` or `make book`, `tools/build.py --list` (a tenth of a second) says whether
+# file for `make` or `make book`, `python -m tools.build --list` (a tenth of a second) says whether
 # anything is stale: a changed input, a deleted or damaged output, a book-wide file (table of
 # contents, errata) out of date, a journal left by a killed build. Only then is the stamp
 # forced and the build run, so `make -q` answers truthfully and a no-op `make` runs nothing.

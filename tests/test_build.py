@@ -120,7 +120,7 @@ def make_tree(root: Path) -> Path:
 
 
 def test_make_asks_the_build_and_kills_while_publishing_are_repaired(tmp_path):
-    """`make -q` and `make` ask `tools/build.py --list`, not file times: out of date before the
+    """`make -q` and `make` ask `python -m tools.build --list`, not file times: out of date before the
     first build, up to date after it and after a touch that changes no content, out of date
     again when a published output is deleted, which `make` then repairs. Then the build is
     killed while publishing, at two moments, and the next build repairs each."""

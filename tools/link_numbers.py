@@ -1,8 +1,8 @@
 """Label the 16.xx equations and numbered headings of chapters, and turn bare equation,
 section, figure, table and chapter numbers in their prose into links (issue 22).
 
-    python3 tools/link_numbers.py --labels chapters/16-2-linearization.md ...   # labels only
-    python3 tools/link_numbers.py --links chapters/*.md                         # links only
+    python3 -m tools.link_numbers --labels chapters/16-2-linearization.md ...   # labels only
+    python3 -m tools.link_numbers --links chapters/*.md                         # links only
 
 --labels: a tagged display becomes `$$ ... \\tag{16.x} $$ (eq-16-x)` (an equation* block
 becomes a $$ block), a display made by a code cell gets std targets `(eq-16-x)=` above the
