@@ -16,7 +16,7 @@ PR = P.modes
 
 @pytest.fixture(scope="module")
 def block():
-    return MA.real_block_form()
+    return MA.real_block_form_symbolic()
 
 
 @pytest.fixture(scope="module")
@@ -38,7 +38,7 @@ def test_quadratic_factor_16_137_and_misprinted_16_135():
 
 
 def test_zeta_omega_n_16_116_117_and_203():
-    c = MA.characteristics()
+    c = MA.characteristics_symbolic()
     assert check_equal(c["omega_n"], PR["16.117"])
     assert check_equal(c["zeta"], -MA.sigma / PR["16.117"])
     # the printed 16.116 and 16.203a are |zeta|: equal for sigma < 0, opposite for sigma > 0

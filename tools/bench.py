@@ -92,27 +92,36 @@ def run_script(path: Path, env) -> float:
     return time.perf_counter() - t0
 
 
-def main() -> int:
-    names = [p.stem for p in sorted((ROOT / "chapters").glob("*.md"))]
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
-          f"{platform.system()} {platform.release()}")
+def summary_line(out: str) -> str:
+    """pytest's closing line ("N passed ...") in ``out``."""
+    lines = [line for line in out.splitlines() if re.search(r"\d+ (passed|skipped)", line)]
+    return lines[-1].strip() if lines else "no summary"
 
-    # 1-2. full build and, right after it on the same machine state, make test; then the
-    # same code as plain scripts (two at a time, like the build)
+
+def rebuild_and_test_pairs(names) -> tuple[list, dict, str]:
+    """1-2. ``make rebuild`` and, right after it on the same machine state, ``make test-suite``,
+    twice; returns the pairs, the chapters' times in the last build and its test output."""
     test_env = {k: v for k, v in os.environ.items() if k != "CI"}
     pairs = []
     for _ in range(2):
         full, out = sh(["make", "-s", "rebuild"])
         test, test_out = sh(["make", "-s", "test-suite"], env=test_env)
         pairs.append((full, test))
-    in_build = build_times(out)
+    return pairs, build_times(out), test_out
+
+
+def plain_scripts(names) -> tuple[dict, float]:
+    """The same code as plain scripts, two at a time like the build: each one's time, the wall time."""
     with tempfile.TemporaryDirectory() as tmp:
         scripts = to_scripts(names, Path(tmp))
         env = script_env(Path(tmp) / "book")
         t0 = time.perf_counter()
         with ThreadPoolExecutor(2) as pool:
             plain = dict(zip(names, pool.map(lambda n: run_script(scripts[n], env), names), strict=True))
-        floor = time.perf_counter() - t0
+        return plain, time.perf_counter() - t0
+
+
+def print_build_vs_scripts(names, in_build: dict, plain: dict, full: float, floor: float) -> None:
     print("\nchapter execution: build (nbclient kernel) vs plain script (python chapter.py)")
     print(f"{'chapter':<40} {'build (s)':>10} {'script (s)':>11} {'ratio':>7}")
     for name in names:
@@ -120,38 +129,54 @@ def main() -> int:
         print(f"{name:<40} {b:>10.2f} {s:>11.2f} {b / s:>7.2f}")
     print(f"{'full build, 2 at a time (wall)':<40} {full:>10.2f} {floor:>11.2f} {full / floor:>7.2f}")
 
-    # 3. make test-suite against make rebuild (each pair in turn), make test-build, a no-op make
-    summary = [line for line in test_out.splitlines() if re.search(r"\d+ passed", line)]
-    print(f"\nmake test-suite (unit tests + nbval): {summary[-1].strip() if summary else 'no summary'}")
+
+def print_test_ratio(pairs, test_out: str) -> None:
+    """3. make test-suite against make rebuild (each pair in turn)."""
+    print(f"\nmake test-suite (unit tests + nbval): {summary_line(test_out)}")
     for i, (full, test) in enumerate(pairs, 1):
         print(f"pair {i}: make rebuild {full:.2f} s, make test-suite {test:.2f} s, ratio {test / full:.2f}")
     ratio = sum(t for _, t in pairs) / sum(f for f, _ in pairs)
     print(f"test-suite / make rebuild, both pairs: {ratio:.2f} (target <= {TEST_TARGET}: "
           f"{'met' if ratio <= TEST_TARGET else 'NOT met'})")
     budget("unit tests + nbval / make rebuild", ratio, TEST_TARGET, "x")
-    build_tests, out = sh(["make", "-s", "test-build"], env=test_env)
-    summary = [line for line in out.splitlines() if re.search(r"\d+ passed", line)]
-    print(f"make test-build: {build_tests:.1f} s ({summary[-1].strip() if summary else 'no summary'}; budget about 20)")
+
+
+def build_tool_and_noop() -> None:
+    """3. make test-build (its own budget) and a no-op make."""
+    build_tests, out = sh(["make", "-s", "test-build"], env={k: v for k, v in os.environ.items() if k != "CI"})
+    print(f"make test-build: {build_tests:.1f} s ({summary_line(out)}; budget about 20)")
     budget("make test-build", build_tests, 20, "s")
     sh(["make", "-s"])
     noop, _ = sh(["make", "-s"])
     print(f"no-op make: {noop:.2f} s")
 
-    # 4. symbolic chapters, cold and warm derivation cache
-    sym = [n for n in names if n.startswith(SYMBOLIC)]
-    if sym:
-        cache = ROOT / ".cache"
-        shutil.rmtree(cache, ignore_errors=True)
-        _, cold_out = sh([PY, "-m", "tools.build", *sym])
-        _, warm_out = sh([PY, "-m", "tools.build", *sym])
-        cold, warm = build_times(cold_out), build_times(warm_out)
-        print("\nsymbolic chapters: derivation cache cold vs warm (s)")
-        for n in sym:
-            print(f"{n:<40} {cold.get(n, float('nan')):>8.2f} {warm.get(n, float('nan')):>8.2f}")
 
+def symbolic_cache_times(names) -> None:
+    """4. The symbolic chapters, cold and warm derivation cache."""
+    sym = [n for n in names if n.startswith(SYMBOLIC)]
+    if not sym:
+        return
+    shutil.rmtree(ROOT / ".cache", ignore_errors=True)
+    _, cold_out = sh([PY, "-m", "tools.build", *sym])
+    _, warm_out = sh([PY, "-m", "tools.build", *sym])
+    cold, warm = build_times(cold_out), build_times(warm_out)
+    print("\nsymbolic chapters: derivation cache cold vs warm (s)")
+    for n in sym:
+        print(f"{n:<40} {cold.get(n, float('nan')):>8.2f} {warm.get(n, float('nan')):>8.2f}")
+
+
+def main() -> int:
+    names = [p.stem for p in sorted((ROOT / "chapters").glob("*.md"))]
+    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+          f"{platform.system()} {platform.release()}")
+    pairs, in_build, test_out = rebuild_and_test_pairs(names)
+    plain, floor = plain_scripts(names)
+    print_build_vs_scripts(names, in_build, plain, pairs[-1][0], floor)
+    print_test_ratio(pairs, test_out)
+    build_tool_and_noop()
+    symbolic_cache_times(names)
     # 5. parameter sweep benchmark
-    sweep = ROOT / "tools" / "bench_sweep.py"
-    if sweep.is_file():
+    if (ROOT / "tools" / "bench_sweep.py").is_file():
         _, out = sh([PY, "-m", "tools.bench_sweep"])
         print("\n" + out.strip())
     return 0
@@ -168,13 +193,12 @@ def homework_times() -> None:
         bare, _ = sh([PY, "-m", "tools.grade", "--restart", "--no-sandbox", "book/homework/solutions",
                       str(Path(tmp) / "b.csv")])
     tests, tout = sh(["make", "-s", "test-grading"], env={k: v for k, v in os.environ.items() if k != "CI"})
-    summary = [line for line in tout.splitlines() if re.search(r"\d+ passed", line)]
     n = max(1, len(solutions))
     print("\nthe homework (s)")
     print(f"make homework, all {n} from scratch: {build:.1f}")
     print(f"grading the {n} solutions: sandboxed {boxed:.1f} ({boxed / n:.1f} a notebook), unsandboxed "
           f"{bare:.1f} ({bare / n:.1f} a notebook): {boxed / bare:.2f}x (goal <= 1.3)")
-    print(f"make test-grading: {tests:.1f} ({summary[-1].strip() if summary else 'no summary'}; budget about 60)")
+    print(f"make test-grading: {tests:.1f} ({summary_line(tout)}; budget about 60)")
     budget("make test-grading", tests, 60, "s")
     budget("grading, sandboxed / unsandboxed", boxed / bare, 1.3, "x")
 
@@ -186,11 +210,10 @@ def book_times() -> None:
     cold, _ = sh(["make", "-s", "html"])
     warm, _ = sh(["make", "-s", "html"])
     browser, out = sh(["make", "-s", "test-browser"], check=False)
-    summary = [line for line in out.splitlines() if re.search(r"\d+ (passed|skipped)", line)]
     pdf, _ = sh(["make", "-s", "pdf"])
     print("\nthe book (s)")
     print(f"make html, from scratch: {cold:.1f}; nothing changed: {warm:.1f}")
-    print(f"make test-browser (site built): {browser:.1f} ({summary[-1].strip() if summary else 'no summary'};"
+    print(f"make test-browser (site built): {browser:.1f} ({summary_line(out)};"
           " budget about 30)")
     budget("make test-browser", browser, 30, "s")
     pages = sorted((ROOT / "book/_build/site/_build/html/notebooks").glob("*.html"), key=lambda p: p.stat().st_size)

@@ -11,7 +11,7 @@ import numpy as np
 
 from ..paths import project_root
 
-__all__ = ["style", "phasor_diagram", "root_locus", "time_history", "new_figure", "s_plane",
+__all__ = ["style", "phasor_diagram", "plot_root_locus", "time_history", "new_figure", "s_plane",
            "root_geometry", "root_path", "state_panels", "tracked_locus", "body_stability_axes",
            "stacked_histories", "curve_and_tangent", "matrix_magnitude", "level_boxes", "aircraft_style", "mark_aircraft",
            "published_modes", "computed_modes", "damping_floors", "mode_roots"]
@@ -83,7 +83,7 @@ def s_plane(ax, *, zeta_lines=(), label_axes: bool = True):
     return ax
 
 
-def root_locus(parameter, eigenvalues, ax=None, *, label: str = "", cmap: str = "viridis",
+def plot_root_locus(parameter, eigenvalues, ax=None, *, label: str = "", cmap: str = "viridis",
                marker: str = "o", size: float = 10):
     """Eigenvalues over a parameter sweep: ``eigenvalues`` has shape (n_points, n_states);
     points are coloured by the parameter value, with a colour bar."""
@@ -168,11 +168,11 @@ def state_panels(t, x, labels, axs, *, xlabel: str = "t (s)", scale: float = 1.0
 def tracked_locus(ax, branches, parameter, marks, *, label: str = ""):
     """A root locus drawn as continuous branches (grey lines, ``branches`` of shape
     (n_fine, n_states), tracked) with the points ``marks`` at the ``parameter`` values
-    coloured on top (:func:`root_locus`) and a square at the first value (Figures 16.38-16.39)."""
+    coloured on top (:func:`plot_root_locus`) and a square at the first value (Figures 16.38-16.39)."""
     br = np.asarray(branches)
     for j in range(br.shape[1]):
         ax.plot(br[:, j].real, br[:, j].imag, color="0.45", lw=0.8)
-    root_locus(parameter, marks, ax=ax, label=label)
+    plot_root_locus(parameter, marks, ax=ax, label=label)
     ax.plot(br[0].real, br[0].imag, "s", mfc="none", color="k", ms=6)
     return ax
 

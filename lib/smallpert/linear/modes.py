@@ -334,6 +334,48 @@ def _finite_A(A) -> np.ndarray:
     return A
 
 
+class _Axis(NamedTuple):
+    """What tells the longitudinal and the lateral classifier apart: the 6-state form (the
+    4 states ``keep``, the navigation states ``nav`` with their modes' names, the entries
+    ``driven`` of one navigation state driving another, the order ``embed`` in which the
+    eigenvectors' navigation rows are rebuilt) and the table of structures, by (number of
+    complex pairs, number of real roots), each a function (pairs, reals, w) -> modes."""
+
+    name: str
+    keep: list
+    nav: tuple
+    nav_names: tuple
+    why: str
+    driven: tuple
+    embed: tuple
+    structures: dict
+
+
+def _split6(A, axis: _Axis):
+    """(the 4-state A, the 6-state A or None, the navigation modes)."""
+    if A.shape != (6, 6):
+        return A, None, []
+    A4, extra = _navigation_split(A, axis.keep, axis.nav, axis.nav_names, axis.why, axis.driven)
+    return A4, A, extra
+
+
+def _classify(A4, A6, extra, axis: _Axis, group_of) -> list[Mode]:
+    """The modes of A4 named by ``axis``'s table, from its groups (``group_of(eigenvalues,
+    vectors)`` adds the structure measures), re-embedded in the 6 states if A6 is given."""
+    w, V = eig_sorted(A4)
+    groups = [group_of(ev, vec) for ev, vec in _group(w, V)]
+    pairs = [g for g in groups if len(g.eigenvalues) == 2]
+    reals = [g for g in groups if len(g.eigenvalues) == 1]
+    classify = axis.structures.get((len(pairs), len(reals)))
+    if classify is None:
+        raise ModeIdentificationError(f"unrecognised {axis.name} eigenstructure: {_describe(w)}")
+    modes = classify(pairs, reals, w)
+    if A6 is not None:
+        # re-embed the 4-state eigenvectors into the 6-state space (navigation rows from A6)
+        modes = [_embed6(A6, m, axis.keep, axis.embed) for m in modes] + extra
+    return modes
+
+
 # --- longitudinal: classified by (number of complex pairs, number of real roots) -----------
 
 def _lon_two_pairs(pairs, reals, w):
@@ -361,7 +403,9 @@ def _lon_four_reals(pairs, reals, w):
     return [_mode_of("short_period_real", by_share[:2]), _mode_of("phugoid_real", by_share[2:])]
 
 
-_LON_STRUCTURES = {(2, 0): _lon_two_pairs, (1, 2): _lon_pair_two_reals, (0, 4): _lon_four_reals}
+_LON = _Axis("longitudinal", [0, 1, 2, 5], (3, 4), ("range", "height"),
+             "6-state A with x_E or z_E feeding back: not the 16.144 structure", (), (3, 4),
+             {(2, 0): _lon_two_pairs, (1, 2): _lon_pair_two_reals, (0, 4): _lon_four_reals})
 
 
 def speed_share(vector, U0: float, cbar: float) -> float:
@@ -409,22 +453,8 @@ def longitudinal_modes(A, U0: float, cbar: float) -> list[Mode]:
     """
     A = _finite_A(A)
     U0, cbar = _positive("U0", U0), _positive("cbar", cbar)
-    A6, extra = None, []
-    if A.shape == (6, 6):
-        A6, (A, extra) = A, _navigation_split(A, [0, 1, 2, 5], (3, 4), ("range", "height"),
-                                              "6-state A with x_E or z_E feeding back: not the 16.144 structure")
-    w, V = eig_sorted(A)
-    groups = [_Group(ev, vec, speed_share(vec[:, 0], U0, cbar)) for ev, vec in _group(w, V)]
-    pairs = [g for g in groups if len(g.eigenvalues) == 2]
-    reals = [g for g in groups if len(g.eigenvalues) == 1]
-    classify = _LON_STRUCTURES.get((len(pairs), len(reals)))
-    if classify is None:
-        raise ModeIdentificationError(f"unrecognised longitudinal eigenstructure: {_describe(w)}")
-    modes = classify(pairs, reals, w)
-    if A6 is not None:
-        # re-embed the 4-state eigenvectors into the 6-state space (x_E, z_E rows from A)
-        modes = [_embed6(A6, m, [0, 1, 2, 5], (3, 4)) for m in modes] + extra
-    return modes
+    A4, A6, extra = _split6(A, _LON)
+    return _classify(A4, A6, extra, _LON, lambda ev, vec: _Group(ev, vec, speed_share(vec[:, 0], U0, cbar)))
 
 
 def _embed6(A6, mode: Mode, keep, rest) -> Mode:
@@ -572,7 +602,9 @@ def _lat_four_reals(pairs, reals, w):
     return _roll_and_spiral(by_sb[2:]) + [_mode_of("dutch_roll_real", by_sb[:2])]
 
 
-_LAT_STRUCTURES = {(1, 2): _lat_pair_two_reals, (2, 0): _lat_two_pairs, (0, 4): _lat_four_reals}
+_LAT = _Axis("lateral", [0, 1, 2, 4], (3, 5), ("crossrange", "heading"),
+             "6-state A with y_E or psi feeding back into the dynamics: not the 16.242 structure", ((3, 5),), (5, 3),
+             {(1, 2): _lat_pair_two_reals, (2, 0): _lat_two_pairs, (0, 4): _lat_four_reals})
 
 
 def lateral_modes(A, U0: float | None = None, order: str | None = None) -> list[Mode]:
@@ -630,29 +662,18 @@ def lateral_modes(A, U0: float | None = None, order: str | None = None) -> list[
     ['roll', 'spiral', 'dutch_roll']
     """
     A = _finite_A(A)
-    A6, extra = None, []
     if A.shape == (6, 6):
         if order not in (None, "6", "v,p,r,y_E,phi,psi"):
             raise ModelError("a 6x6 A is in the state (v, p, r, y_E, phi, psi) of 16.242")
-        A6, (A, extra) = A, _navigation_split(
-            A, [0, 1, 2, 4], (3, 5), ("crossrange", "heading"),
-            "6-state A with y_E or psi feeding back into the dynamics: not the 16.242 structure", driven=((3, 5),))
         order = "v,p,r,phi"
+    A4, A6, extra = _split6(A, _LAT)
     T = _to_rbpp(order or "r,beta,p,phi", U0)
-    w, V = eig_sorted(A)
-    groups = []
-    for ev, vec in _group(w, V):
+
+    def group_of(ev, vec):
         rbpp = T @ vec[:, 0]
-        groups.append(_LatGroup(ev, vec, rbpp, *_lateral_shares(rbpp)))
-    pairs = [g for g in groups if len(g.eigenvalues) == 2]
-    reals = [g for g in groups if len(g.eigenvalues) == 1]
-    classify = _LAT_STRUCTURES.get((len(pairs), len(reals)))
-    if classify is None:
-        raise ModeIdentificationError(f"unrecognised lateral eigenstructure: {_describe(w)}")
-    modes = classify(pairs, reals, w)
-    if A6 is not None:
-        modes = [_embed6(A6, m, [0, 1, 2, 4], (5, 3)) for m in modes] + extra
-    return modes
+        return _LatGroup(ev, vec, rbpp, *_lateral_shares(rbpp))
+
+    return _classify(A4, A6, extra, _LAT, group_of)
 
 
 def mode_real_part(modes, name: str) -> float:

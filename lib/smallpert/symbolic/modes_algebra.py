@@ -6,8 +6,8 @@ source prints are data in :data:`smallpert.symbolic.printed.modes` and the chapt
 
 - :func:`pair_factor`        (s - lambda)(s - lambda*) in sigma, omega and in zeta, omega_n
   (16.113-16.117, 16.135-16.137, 16.200-16.202, 16.216, 16.226);
-- :func:`characteristics`    zeta, omega_n, T, t_1/2 of a pair (16.116-16.117, 16.203a-e);
-- :func:`real_block_form`    the real block form of a complex pair (16.124-16.130) and the
+- :func:`characteristics_symbolic` zeta, omega_n, T, t_1/2 of a pair (16.116-16.117, 16.203a-e);
+- :func:`real_block_form_symbolic` the real block form of a complex pair (16.124-16.130) and the
   resolvent as Laplace transform of the transition matrix (16.109);
 - :func:`modal_decomposition` resolvent by the adjugate (16.111) and the modal form of e^{At}
   for distinct eigenvalues (16.118-16.123);
@@ -29,8 +29,8 @@ from .linearize import REF
 from .mass_matrix import reduced_longitudinal
 from .symbols import HATTED, omega, omega_n, s, sigma, t, zeta
 
-__all__ = ["s", "t", "sigma", "omega", "zeta", "omega_n", "pair_factor", "characteristics",
-           "real_block_form", "modal_decomposition", "block_determinant", "scaled_eigenvectors",
+__all__ = ["s", "t", "sigma", "omega", "zeta", "omega_n", "pair_factor", "characteristics_symbolic",
+           "real_block_form_symbolic", "modal_decomposition", "block_determinant", "scaled_eigenvectors",
            "short_period", "phugoid"]
 
 U0, g, Theta0 = REF[rb.U], rb.g, REF[rb.Theta]
@@ -46,7 +46,7 @@ def pair_factor():
     return in_roots, sp.expand(in_roots.subs(sub))
 
 
-def characteristics():
+def characteristics_symbolic():
     """zeta, omega_n of sigma + j omega from the quadratic factor s^2 + 2 zeta omega_n s + omega_n^2
     (coefficient matching), and the period, time to half amplitude of 16.203c-d in sigma, omega."""
     in_roots, _ = pair_factor()
@@ -57,7 +57,7 @@ def characteristics():
 
 
 @cached  # seconds of sympy (matrix exponentials, adjugates): cached on disk like 16.2-16.5
-def real_block_form():
+def real_block_form_symbolic():
     """The real block form of a complex pair (16.124-16.130), derived.
 
     With V = [chi | chi*] and the T of 16.125: V T = [Re chi | Im chi], T^-1 Lambda T the real
