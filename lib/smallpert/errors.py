@@ -51,3 +51,9 @@ class UnknownNameError(SmallpertError, KeyError):
 class ArgumentTypeError(SmallpertError, TypeError):
     """An argument of the wrong type (e.g. a number where a flight condition is expected);
     the message names the argument."""
+
+
+class ProjectNotFoundError(SmallpertError, FileNotFoundError):
+    """The project folder (the checkout holding ``lib/smallpert/`` and ``data/``) cannot be
+    found; the message says where smallpert looked and how to point it there
+    (``SMALLPERT_PROJECT``)."""

@@ -1,7 +1,14 @@
 """Where the project's folders are: the one place that knows the layout of the checkout.
 
-Each folder can be moved by an environment variable, which the build and the tests use to
-work on scratch copies: ``SMALLPERT_DATA`` (data files), ``SMALLPERT_BOOK_DIR`` (build
+The project is the folder that holds ``lib/smallpert/`` and ``data/`` (the checkout, a
+student pack, a Gradescope source folder). :func:`project_root` finds it, in this order: the
+folder ``SMALLPERT_PROJECT`` names; the folder above this package (an editable install, or
+the library run from the checkout); the current folder or one above it (an installed package
+used from inside the project). Nothing found is a :class:`~smallpert.errors.ProjectNotFoundError`
+saying where it looked.
+
+Each folder can also be moved by an environment variable, which the build and the tests use
+to work on scratch copies: ``SMALLPERT_DATA`` (data files), ``SMALLPERT_BOOK_DIR`` (build
 outputs), ``SMALLPERT_CACHE`` (the symbolic derivation cache; ``off`` disables it).
 """
 
@@ -10,12 +17,42 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["project_root", "data_dir", "book_dir", "cache_dir"]
+from .errors import ProjectNotFoundError
+
+__all__ = ["project_root", "is_project", "data_dir", "book_dir", "cache_dir"]
+
+PROJECT_ENV = "SMALLPERT_PROJECT"
+
+
+def is_project(folder) -> bool:
+    """Whether ``folder`` is a project folder: it holds ``lib/smallpert/`` and ``data/``."""
+    folder = Path(folder)
+    return (folder / "lib" / "smallpert").is_dir() and (folder / "data").is_dir()
 
 
 def project_root() -> Path:
-    """The checkout: the folder holding ``lib/``, ``data/``, ``chapters/`` and ``book/``."""
-    return Path(__file__).resolve().parents[2]
+    """The project folder (see the module's docstring for where it is looked for).
+
+    Raises
+    ------
+    ProjectNotFoundError
+        ``SMALLPERT_PROJECT`` names a folder that is not a project, or it is unset and
+        neither this package's folder nor the current folder lies in a project.
+    """
+    named = os.environ.get(PROJECT_ENV)
+    if named:
+        if not is_project(named):
+            raise ProjectNotFoundError(f"{PROJECT_ENV}={named!r} is not a smallpert project folder "
+                                       "(it must hold lib/smallpert/ and data/)")
+        return Path(named).resolve()
+    here, cwd = Path(__file__).resolve().parent, Path.cwd().resolve()
+    for folder in (*here.parents, cwd, *cwd.parents):
+        if is_project(folder):
+            return folder
+    raise ProjectNotFoundError(
+        f"cannot find the smallpert project folder (one holding lib/smallpert/ and data/) above "
+        f"the package ({here}) or the current folder ({cwd}); run from inside the project or set "
+        f"{PROJECT_ENV} to it")
 
 
 def data_dir() -> Path:
