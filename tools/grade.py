@@ -65,6 +65,8 @@ from concurrent.futures import ThreadPoolExecutor
 from contextlib import redirect_stdout
 from pathlib import Path
 
+from smallpert.hashing import files_digest
+
 from . import grade_sandbox as sandbox
 from .grade_sandbox import Limits  # noqa: F401 - part of this tool's interface
 
@@ -371,11 +373,9 @@ class Grader:
         return dict(rel=str(rel), rows=rows, feedback=text, student_id=sid or "", exercise=ex or "?",
                     flags=flags + [f"refused: {reason}"], code=code)
 
-    def _grade(self, path, rel, where, flags):
-        nb, data = read_notebook(path)
-        cells = code_of(nb)
-        code = "\n".join(cells)
-        where["code"] = code
+    @staticmethod
+    def _exercise(where: dict, code: str) -> str:
+        """The exercise: from the file's place (name or folder) or its Checker cell; both must agree."""
         static = EXERCISE.search(code)
         ex = where.get("exercise")
         if ex and static and static[1] != ex:
@@ -384,19 +384,64 @@ class Grader:
         if ex is None:
             raise Refused("no exercise found (no ex16-N in the file name or folder, and no Checker cell)")
         where["graded_exercise"] = ex
+        return ex
+
+    def _roster_id(self, where: dict) -> None:
+        """With a roster: the id the file's place gives must be a valid id of the roster."""
+        sid = where.get("student_id")
+        if sid is None:
+            raise Refused(f"the {where['layout']} name says no student id" +
+                          (f" (LMS user {where['lms_id']} is not in the roster's lms_id column)"
+                           if where.get("lms_id") else " (see the README for the layouts)"))
+        why = id_problem(sid)
+        if why is None and sid not in self.roster:
+            why = f"student id {sid!r} is not in the roster"
+        if why:
+            raise Refused(why)
+        where["graded_id"] = sid
+
+    def _graded_id(self, where: dict, log: dict, flags: list) -> str:
+        """The id the notebook is graded for: the roster's (flagging a different declared one),
+        or, without a roster, the one the kernel declared (which must be a valid id)."""
+        declared = log.get("meta", {}).get("student_id")
+        if self.roster is not None:
+            sid = where["graded_id"]
+            if declared is None and log.get("cells"):
+                flags.append("no STUDENT_ID declared in the notebook")
+            elif declared is not None and declared.strip() != sid:
+                flags.append(f"declared STUDENT_ID {declared!r} differs from {sid!r} of the {where['layout']} name")
+            return sid
+        sid = declared if declared is not None else ""
+        where["graded_id"] = sid
+        why = id_problem(sid)
+        if why:
+            raise Refused(why)
+        flags.append("id self-declared (no roster)")
+        return sid
+
+    @staticmethod
+    def _feedback(rel, ex: str, sid: str, vidx, log: dict, rows: list[dict]) -> str:
+        head = [f"{rel}: exercise {ex}, student id {sid!r}, variant {vidx}"]
+        if "seconds" in log:
+            head.append(f"ran in {log['seconds']:g} s" + (f", peak memory {log['peak_memory_mb']} MB"
+                                                           if "peak_memory_mb" in log else ""))
+        head += [f"note: {e}" for e in log.get("events", [])]
+        head += [f"code cell {c['cell'] + 1}: {c['status']}" for c in log.get("cells", [])
+                 if c["status"] not in ("ok", "stopped")]
+        lines = head + [f"[{r['points']:g}/{r['max_points']:g}] {r['test']}: {r['message']}" for r in rows]
+        total = sum(r["points"] for r in rows)
+        lines.append(f"total {total:g}/{sum(r['max_points'] for r in rows):g}")
+        return "\n".join(lines) + "\n"
+
+    def _grade(self, path, rel, where, flags):
+        nb, data = read_notebook(path)
+        cells = code_of(nb)
+        code = "\n".join(cells)
+        where["code"] = code
+        ex = self._exercise(where, code)
         spec = verified_spec(ex)
         if self.roster is not None:
-            sid = where.get("student_id")
-            if sid is None:
-                raise Refused(f"the {where['layout']} name says no student id" +
-                              (f" (LMS user {where['lms_id']} is not in the roster's lms_id column)"
-                               if where.get("lms_id") else " (see the README for the layouts)"))
-            why = id_problem(sid)
-            if why is None and sid not in self.roster:
-                why = f"student id {sid!r} is not in the roster"
-            if why:
-                raise Refused(why)
-            where["graded_id"] = sid
+            self._roster_id(where)
         bad = sorted(set(forbidden_calls(code, spec.get("forbidden_calls", ()))) - release_calls(ex))
         if bad:
             flags.append("forbidden calls: " + ", ".join(bad))
@@ -409,41 +454,17 @@ class Grader:
             return dict(rel=str(rel), rows=rows, feedback=f"{rel}: exercise {ex}: note: {status}\n", student_id=sid,
                         exercise=ex, flags=flags, code=code)
         log = self.execute(cells, spec["answers"])
-        declared = log.get("meta", {}).get("student_id")
-        if self.roster is not None:
-            sid = where["graded_id"]
-            if declared is None and log.get("cells"):
-                flags.append("no STUDENT_ID declared in the notebook")
-            elif declared is not None and declared.strip() != sid:
-                flags.append(f"declared STUDENT_ID {declared!r} differs from {sid!r} of the {where['layout']} name")
-        else:
-            sid = declared if declared is not None else ""
-            where["graded_id"] = sid
-            why = id_problem(sid)
-            if why:
-                raise Refused(why)
-            flags.append("id self-declared (no roster)")
+        sid = self._graded_id(where, log, flags)
         kex = log.get("meta", {}).get("exercise")
         if kex is not None and kex != ex:
             raise Refused(f"the notebook's checker was made for {kex}, not {ex}")
         vidx = variant_of(ex, sid)
         rows = run_tests(spec, sid, log.get("answers", {}))
-        head = [f"{rel}: exercise {ex}, student id {sid!r}, variant {vidx}"]
-        if "seconds" in log:
-            head.append(f"ran in {log['seconds']:g} s" + (f", peak memory {log['peak_memory_mb']} MB"
-                                                           if "peak_memory_mb" in log else ""))
-        head += [f"note: {e}" for e in log.get("events", [])]
-        for c in log.get("cells", []):
-            if c["status"] not in ("ok", "stopped"):
-                head.append(f"code cell {c['cell'] + 1}: {c['status']}")
-        lines = head + [f"[{r['points']:g}/{r['max_points']:g}] {r['test']}: {r['message']}" for r in rows]
-        total = sum(r["points"] for r in rows)
-        lines.append(f"total {total:g}/{sum(r['max_points'] for r in rows):g}")
         status = "; ".join(log.get("events", [])) or "graded"
         out = [dict(notebook=str(rel), exercise=ex, student_id=sid, variant=vidx, test=r["test"], points=r["points"],
                     max_points=r["max_points"], status=status, message=r["message"]) for r in rows]
-        return dict(rel=str(rel), rows=out, feedback="\n".join(lines) + "\n", student_id=sid, exercise=ex,
-                    flags=flags, code=code)
+        return dict(rel=str(rel), rows=out, feedback=self._feedback(rel, ex, sid, vidx, log, rows), student_id=sid,
+                    exercise=ex, flags=flags, code=code)
 
     def execute(self, cells, names):
         cg = None
@@ -542,30 +563,40 @@ def similarity_flags(results: list[dict], threshold: float) -> dict[str, list[st
     return out
 
 
-def write_outputs(args, results: list[dict], roster, final=False) -> None:
-    rows = [r for res in results for r in res["rows"]]
-    write_csv(args.grades, FIELDS, rows)
-    # duplicates: one student, one exercise, two files
+def _student(sid: str, r: dict | None = None) -> dict:
+    r = r or {}
+    return dict(Student=r.get("name") or sid, ID=r.get("lms_id", ""), **{"SIS User ID": sid},
+                Section=r.get("section", ""), flags=[])
+
+
+def _by_student(results: list[dict], roster) -> dict[str, dict]:
+    """Each student's points by exercise and flags: a student with two files for one
+    exercise (a duplicate id) gets the better one and a flag."""
     seen: dict[tuple, list[str]] = {}
     for res in results:
         if res["student_id"] and res["exercise"] != "?":
             seen.setdefault((res["student_id"], res["exercise"]), []).append(res["rel"])
-    exercises = sorted({res["exercise"] for res in results if res["exercise"] != "?"},
-                       key=lambda e: int(e.split("-")[1]))
-    students: dict[str, dict] = {}
-    for sid, r in (roster or {}).items():
-        students[sid] = dict(Student=r.get("name") or sid, ID=r.get("lms_id", ""), **{"SIS User ID": sid},
-                             Section=r.get("section", ""), flags=[])
+    students = {sid: _student(sid, r) for sid, r in (roster or {}).items()}
     for res in results:
         sid = res["student_id"] or f"(unknown: {res['rel']})"
-        s = students.setdefault(sid, dict(Student=sid, ID="", **{"SIS User ID": sid}, Section="", flags=[]))
+        s = students.setdefault(sid, _student(sid))
         ex = res["exercise"]
         pts = sum(r["points"] for r in res["rows"])
+        files = seen.get((sid, ex), [])
         if ex != "?":
-            s[ex] = s.get(ex, 0.0) + pts if (sid, ex) not in seen or len(seen[(sid, ex)]) == 1 else max(s.get(ex, 0.0), pts)
+            s[ex] = max(s.get(ex, 0.0), pts) if len(files) > 1 else s.get(ex, 0.0) + pts
         s["flags"] += [f"{ex} {f}" for f in res["flags"] if f != "id self-declared (no roster)"]
-        if len(seen.get((sid, ex), [])) > 1:
-            s["flags"].append(f"{ex} duplicate id: {', '.join(seen[(sid, ex)])}")
+        if len(files) > 1:
+            s["flags"].append(f"{ex} duplicate id: {', '.join(files)}")
+    return students
+
+
+def write_outputs(args, results: list[dict], roster, final=False) -> None:
+    rows = [r for res in results for r in res["rows"]]
+    write_csv(args.grades, FIELDS, rows)
+    exercises = sorted({res["exercise"] for res in results if res["exercise"] != "?"},
+                       key=lambda e: int(e.split("-")[1]))
+    students = _by_student(results, roster)
     out = []
     for sid in sorted(students):
         s = students[sid]
@@ -612,11 +643,9 @@ def main(argv=None) -> int:
         raise
 
 
-def run(args) -> int:
-    if not args.submissions.is_dir():
-        raise SystemExit(f"grade: SUBMISSIONS {args.submissions} is not a folder")
-    roster, by_lms = load_roster(args.roster) if args.roster else (None, {})
-    grader = Grader(args, roster, by_lms)
+def refuse_without_a_sandbox(grader, args) -> None:
+    """Stop (SystemExit) where the submissions would run unconfined or without a cgroup,
+    unless asked to (--unsafe, --no-sandbox, --no-cgroup)."""
     if grader.bwrap is None and not (args.unsafe or args.no_sandbox):
         raise SystemExit("grade: refusing to grade: bubblewrap (bwrap) is missing or cannot create a sandbox "
                          "here, and the submissions' code would run with your rights and could change its own "
@@ -631,32 +660,38 @@ def run(args) -> int:
             raise SystemExit(f"grade: refusing to grade: {exc}: without it a notebook's processes share no "
                              "memory, process or CPU limit. Run as root (or with a delegated cgroup), or pass "
                              "--no-cgroup (NO_CGROUP=1) to accept that.") from None
-    args.grades.parent.mkdir(parents=True, exist_ok=True)
-    args.students = args.grades.with_name(args.grades.stem + "-students.csv")
-    feedback = args.feedback or args.grades.with_name(args.grades.stem + "-feedback")
-    feedback.mkdir(parents=True, exist_ok=True)
-    journal = args.grades.with_name(args.grades.name + ".journal.jsonl")
-    notebooks = discover(args.submissions)
-    for ex in sorted({e for e in (EXERCISE_NAME.search(str(rel)) for _, rel in notebooks) if e}, key=str):
-        try:
-            verified_spec(ex[0])
-        except Refused:
-            pass
-    tool = hashlib.sha256(Path(__file__).read_bytes() + Path(sandbox.__file__).read_bytes()).hexdigest()
-    specs = "".join(p.name + hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(AUTOGRADER.glob("*.json")))
-    settings = json.dumps([tool, specs, vars(grader.limits), args.roster and str(args.roster.resolve()),
-                           args.no_sandbox], default=str)
+
+
+def journal_settings(grader, args) -> str:
+    """What a journal entry is valid for: this grader's code, the autograder files (hashed by
+    smallpert.hashing's rule), the limits, the roster and the sandbox setting."""
+    tool = files_digest([Path(__file__), Path(sandbox.__file__)], ROOT)
+    specs = files_digest(sorted(AUTOGRADER.glob("*.json")), ROOT)
+    return json.dumps([tool, specs, vars(grader.limits), args.roster and str(args.roster.resolve()),
+                       args.no_sandbox], default=str)
+
+
+def read_journal(journal: Path, restart: bool) -> dict:
+    """The results an earlier run recorded, by key (none with --restart); bad lines skipped."""
     done = {}
-    if journal.exists() and not args.restart:
+    if journal.exists() and not restart:
         for line in journal.read_text().splitlines():
             try:
                 e = json.loads(line)
                 done[e["key"]] = e["result"]
             except (ValueError, KeyError, TypeError):
                 continue
+    return done
+
+
+def grade_all(grader, args, roster, notebooks, feedback: Path, journal: Path) -> tuple[list[dict], int]:
+    """Every notebook graded (or its result taken from the journal), on ``args.jobs`` threads;
+    the feedback files, the journal and the gradebooks written as each one finishes. Returns
+    the results in the notebooks' order and how many came from the journal."""
+    settings = journal_settings(grader, args)
+    done = read_journal(journal, args.restart)
     results: dict[str, dict] = {}
     lock = threading.Lock()
-    t0 = time.perf_counter()
     resumed = 0
 
     def one(item):
@@ -681,7 +716,28 @@ def run(args) -> int:
 
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         list(pool.map(one, notebooks))
-    ordered = [results[str(r)] for _, r in notebooks]
+    return [results[str(r)] for _, r in notebooks], resumed
+
+
+def run(args) -> int:
+    if not args.submissions.is_dir():
+        raise SystemExit(f"grade: SUBMISSIONS {args.submissions} is not a folder")
+    roster, by_lms = load_roster(args.roster) if args.roster else (None, {})
+    grader = Grader(args, roster, by_lms)
+    refuse_without_a_sandbox(grader, args)
+    args.grades.parent.mkdir(parents=True, exist_ok=True)
+    args.students = args.grades.with_name(args.grades.stem + "-students.csv")
+    feedback = args.feedback or args.grades.with_name(args.grades.stem + "-feedback")
+    feedback.mkdir(parents=True, exist_ok=True)
+    journal = args.grades.with_name(args.grades.name + ".journal.jsonl")
+    notebooks = discover(args.submissions)
+    for ex in sorted({e for e in (EXERCISE_NAME.search(str(rel)) for _, rel in notebooks) if e}, key=str):
+        try:
+            verified_spec(ex[0])
+        except Refused:
+            pass
+    t0 = time.perf_counter()
+    ordered, resumed = grade_all(grader, args, roster, notebooks, feedback, journal)
     sims = similarity_flags(ordered, args.similarity)
     for res in ordered:
         res["flags"] = [f for f in res["flags"] if not f.startswith("similar to")] + sims.get(res["rel"], [])

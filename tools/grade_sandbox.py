@@ -85,6 +85,40 @@ def _mounts() -> list[tuple[str, str, set[str]]]:
     return out
 
 
+def _enable_v2_controllers(base: Path) -> None:
+    """Give the memory, pids and cpu controllers to the children of v2 cgroup ``base``."""
+    sub = (base / "cgroup.subtree_control").read_text().split()
+    missing = [c for c in ("memory", "pids", "cpu") if c not in sub]
+    if not missing:
+        return
+    try:
+        (base / "cgroup.subtree_control").write_text(" ".join("+" + c for c in missing))
+    except OSError:
+        # a container's root cgroup holds its processes: move them into a leaf
+        # first (as docker-in-docker does), then give the controllers to children
+        leaf = base / "smallpert-grader-init"
+        leaf.mkdir(exist_ok=True)
+        for pid in (base / "cgroup.procs").read_text().split():
+            try:
+                (leaf / "cgroup.procs").write_text(pid)
+            except OSError:
+                pass
+        (base / "cgroup.subtree_control").write_text(" ".join("+" + c for c in missing))
+
+
+def _limit_v1(d: Path, ctrl: str, limits: Limits) -> None:
+    """The limit of v1 controller ``ctrl`` in its cgroup ``d``."""
+    if ctrl == "memory":
+        (d / "memory.limit_in_bytes").write_text(str(limits.memory_mb << 20))
+        if (d / "memory.memsw.limit_in_bytes").exists():
+            (d / "memory.memsw.limit_in_bytes").write_text(str(limits.memory_mb << 20))
+    elif ctrl == "pids":
+        (d / "pids.max").write_text(str(limits.pids))
+    else:
+        (d / "cpu.cfs_period_us").write_text("100000")
+        (d / "cpu.cfs_quota_us").write_text(str(int(limits.cpus * 100_000)))
+
+
 class Cgroup:
     """A cgroup per sandbox: memory, pids and CPU limits; v2 where usable, else v1."""
 
@@ -97,45 +131,42 @@ class Cgroup:
 
     @classmethod
     def create(cls, name: str, limits: Limits) -> Cgroup:
+        """A cgroup ``name`` with the memory, pids and cpu limits: v2 where a v2 mount has those
+        controllers, else v1; SandboxError saying why neither worked."""
         own, mounts = _own_cgroups(), _mounts()
         errors = []
         for fstype, mnt, _ in mounts:  # v2 first, where its controllers are available
-            if fstype != "cgroup2":
-                continue
-            # the mount's root: the machine's root cgroup (exempt from v2's rule that a cgroup
-            # with controllers for its children holds no process), or a container's own root
-            base = Path(mnt)
-            try:
-                avail = set((base / "cgroup.controllers").read_text().split())
-                if not {"memory", "pids", "cpu"} <= avail:
-                    errors.append(f"{mnt}: cgroup v2 without the memory, pids and cpu controllers")
-                    continue
-                sub = (base / "cgroup.subtree_control").read_text().split()
-                missing = [c for c in ("memory", "pids", "cpu") if c not in sub]
-                if missing:
-                    try:
-                        (base / "cgroup.subtree_control").write_text(" ".join("+" + c for c in missing))
-                    except OSError:
-                        # a container's root cgroup holds its processes: move them into a leaf
-                        # first (as docker-in-docker does), then give the controllers to children
-                        leaf = base / "smallpert-grader-init"
-                        leaf.mkdir(exist_ok=True)
-                        for pid in (base / "cgroup.procs").read_text().split():
-                            try:
-                                (leaf / "cgroup.procs").write_text(pid)
-                            except OSError:
-                                pass
-                        (base / "cgroup.subtree_control").write_text(" ".join("+" + c for c in missing))
-                d = base / name
-                d.mkdir()
-                (d / "memory.max").write_text(str(limits.memory_mb << 20))
-                if (d / "memory.swap.max").exists():
-                    (d / "memory.swap.max").write_text("0")
-                (d / "pids.max").write_text(str(limits.pids))
-                (d / "cpu.max").write_text(f"{int(limits.cpus * 100_000)} 100000")
-                return cls([d], 2)
-            except OSError as exc:
-                errors.append(f"{base}: {exc.strerror or exc}")
+            if fstype == "cgroup2":
+                made = cls._create_v2(Path(mnt), name, limits, errors)
+                if made is not None:
+                    return made
+        return cls._create_v1(own, mounts, name, limits, errors)
+
+    @classmethod
+    def _create_v2(cls, base: Path, name: str, limits: Limits, errors: list) -> Cgroup | None:
+        """Under the v2 mount ``base``: the mount's root is the machine's root cgroup (exempt
+        from v2's rule that a cgroup with controllers for its children holds no process), or a
+        container's own root. None (the reason appended to ``errors``) when it cannot."""
+        try:
+            avail = set((base / "cgroup.controllers").read_text().split())
+            if not {"memory", "pids", "cpu"} <= avail:
+                errors.append(f"{base}: cgroup v2 without the memory, pids and cpu controllers")
+                return None
+            _enable_v2_controllers(base)
+            d = base / name
+            d.mkdir()
+            (d / "memory.max").write_text(str(limits.memory_mb << 20))
+            if (d / "memory.swap.max").exists():
+                (d / "memory.swap.max").write_text("0")
+            (d / "pids.max").write_text(str(limits.pids))
+            (d / "cpu.max").write_text(f"{int(limits.cpus * 100_000)} 100000")
+            return cls([d], 2)
+        except OSError as exc:
+            errors.append(f"{base}: {exc.strerror or exc}")
+            return None
+
+    @classmethod
+    def _create_v1(cls, own: dict, mounts, name: str, limits: Limits, errors: list) -> Cgroup:
         made = []
         try:
             for ctrl in ("memory", "pids", "cpu"):
@@ -148,15 +179,7 @@ class Cgroup:
                 d = base / name
                 d.mkdir()
                 made.append(d)
-                if ctrl == "memory":
-                    (d / "memory.limit_in_bytes").write_text(str(limits.memory_mb << 20))
-                    if (d / "memory.memsw.limit_in_bytes").exists():
-                        (d / "memory.memsw.limit_in_bytes").write_text(str(limits.memory_mb << 20))
-                elif ctrl == "pids":
-                    (d / "pids.max").write_text(str(limits.pids))
-                else:
-                    (d / "cpu.cfs_period_us").write_text("100000")
-                    (d / "cpu.cfs_quota_us").write_text(str(int(limits.cpus * 100_000)))
+                _limit_v1(d, ctrl, limits)
             return cls(made, 1)
         except (OSError, SandboxError) as exc:
             for d in made:
@@ -382,77 +405,100 @@ del _
 """
 
 
-def parse_export(payload, names: list[str]) -> tuple[dict, dict]:
-    """Untrusted JSON from the kernel -> ({name: numpy array}, {student_id, exercise});
-    anything malformed is dropped, never loaded."""
-    import numpy as np
-
-    answers, meta = {}, {}
-    if not isinstance(payload, dict):
-        return answers, meta
-    m = payload.get("meta")
+def _parse_meta(m) -> dict:
+    """The kernel's declared student id and exercise: short strings or nothing."""
+    meta = {}
     if isinstance(m, dict):
         for k in ("student_id", "exercise"):
             v = m.get(k)
             if isinstance(v, str) and len(v) <= 200:
                 meta[k] = v
+    return meta
+
+
+def _parse_shape(shape) -> int | None:
+    """The number of elements of a declared shape, or None when the shape is not acceptable
+    (at most 4 dimensions, MAX_ELEMENTS elements)."""
+    import numpy as np
+
+    if not (isinstance(shape, list) and len(shape) <= 4
+            and all(isinstance(s, int) and 0 <= s <= MAX_ELEMENTS for s in shape)):
+        return None
+    size = int(np.prod(shape)) if shape else 1
+    return size if size <= MAX_ELEMENTS else None
+
+
+def _parse_strings(data, shape, size):
+    import numpy as np
+
+    if not (isinstance(data, list) and len(data) == size
+            and all(isinstance(s, str) and len(s) <= MAX_STRING for s in data)):
+        return None
+    return np.array(data, dtype=str).reshape(shape)
+
+
+def _parse_numbers(data, dtype, shape, size):
+    import numpy as np
+
+    dt = np.dtype(dtype) if isinstance(dtype, str) and len(dtype) <= 8 else None
+    if dt is None or dt.kind not in "biufc" or dt.itemsize > 32 or not isinstance(data, str):
+        return None
+    raw = base64.b64decode(data, validate=True)
+    if len(raw) != size * dt.itemsize:
+        return None
+    return np.frombuffer(raw, dtype=dt).reshape(shape).copy()
+
+
+def _parse_answer(item):
+    """One exported answer -> numpy array, or None when anything about it is malformed."""
+    if not isinstance(item, dict):
+        return None
+    shape, data, dtype = item.get("shape"), item.get("data"), item.get("dtype")
+    size = _parse_shape(shape)
+    if size is None:
+        return None
+    try:
+        if dtype == "str":
+            return _parse_strings(data, shape, size)
+        return _parse_numbers(data, dtype, shape, size)
+    except (TypeError, ValueError):
+        return None
+
+
+def parse_export(payload, names: list[str]) -> tuple[dict, dict]:
+    """Untrusted JSON from the kernel -> ({name: numpy array}, {student_id, exercise});
+    anything malformed is dropped, never loaded."""
+    if not isinstance(payload, dict):
+        return {}, {}
+    meta = _parse_meta(payload.get("meta"))
     a = payload.get("answers")
     if not isinstance(a, dict):
-        return answers, meta
+        return {}, meta
+    answers = {}
     for n, item in a.items():
-        if n not in names or not isinstance(item, dict):
-            continue
-        shape, data, dtype = item.get("shape"), item.get("data"), item.get("dtype")
-        if not (isinstance(shape, list) and len(shape) <= 4 and all(isinstance(s, int) and 0 <= s <= MAX_ELEMENTS
-                                                                     for s in shape)):
-            continue
-        size = int(np.prod(shape)) if shape else 1
-        if size > MAX_ELEMENTS:
-            continue
-        try:
-            if dtype == "str":
-                if not (isinstance(data, list) and len(data) == size
-                        and all(isinstance(s, str) and len(s) <= MAX_STRING for s in data)):
-                    continue
-                answers[n] = np.array(data, dtype=str).reshape(shape)
-                continue
-            dt = np.dtype(dtype) if isinstance(dtype, str) and len(dtype) <= 8 else None
-            if dt is None or dt.kind not in "biufc" or dt.itemsize > 32 or not isinstance(data, str):
-                continue
-            raw = base64.b64decode(data, validate=True)
-            if len(raw) != size * dt.itemsize:
-                continue
-            answers[n] = np.frombuffer(raw, dtype=dt).reshape(shape).copy()
-        except (TypeError, ValueError):
-            continue
+        if n in names:
+            value = _parse_answer(item)
+            if value is not None:
+                answers[n] = value
     return answers, meta
 
 
-def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str | None, cgroup: Cgroup | None,
-            workdir: Path, keep_outputs: bool = False, drop_uid: bool = True) -> dict:
-    """Run the student's code cells one by one in a sandboxed kernel; after each cell export the
-    answer variables. Returns the grader's own log: {cells, events, answers, meta}."""
-    import nbformat
-    from nbclient import NotebookClient
-    from nbclient.exceptions import CellControlSignal, CellTimeoutError, DeadKernelError
+def _launch_env(workdir: Path, bwrap: str | None, drop_uid: bool) -> dict | None:
+    """Without bubblewrap but with a uid to drop to (a Docker container, e.g. Gradescope's):
+    the kernel's clean environment and home (no namespaces here: at least another uid, no
+    capability, a clean environment; the container bounds the rest). None otherwise."""
+    if bwrap is not None or not drop_uid or not can_drop_uid():
+        return None
+    os.chmod(workdir, 0o711)  # the kernel's uid passes through to its home, and sees nothing else
+    home = workdir / "home"
+    home.mkdir()
+    os.chown(home, UID, GID)
+    return dict(SANDBOX_ENV, HOME=str(home), TMPDIR=str(home), MPLCONFIGDIR=str(home / "mpl"),
+                IPYTHONDIR=str(home / "ipython"), PYTHONPATH=str((ROOT / "lib").resolve()))
 
-    cap = int(limits.output_mb * 1e6)
-    rundir = workdir / "rt"
-    rundir.mkdir(mode=0o700)
-    os.chown(rundir, UID, GID)  # see the module's docstring: not owned by the kernel's outside uid
-    os.chmod(rundir, 0o777)
 
-    launch_env = None
-    if bwrap is None and drop_uid and can_drop_uid():
-        # no namespaces here (a Docker container, e.g. Gradescope's): at least another uid,
-        # no capability, a clean environment; the container bounds the rest
-        os.chmod(workdir, 0o711)  # the kernel's uid passes through to its home, and sees nothing else
-        home = workdir / "home"
-        home.mkdir()
-        os.chown(home, UID, GID)
-        launch_env = dict(SANDBOX_ENV, HOME=str(home), TMPDIR=str(home), MPLCONFIGDIR=str(home / "mpl"),
-                          IPYTHONDIR=str(home / "ipython"), PYTHONPATH=str((ROOT / "lib").resolve()))
-
+def _prefixer(bwrap, launch_env, cgroup, limits: Limits, rundir: Path):
+    """What the kernel's command line is wrapped in: the sandbox, or the dropped uid, in the cgroup."""
     def prefix(inner):
         if bwrap is None:
             if launch_env is None:
@@ -462,14 +508,13 @@ def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str 
                                         "--no-new-privs", *inner])
         return join_cgroup(cgroup, sandbox_command(bwrap, rundir, limits, inner))
 
-    km = kernel_manager(rundir, prefix)
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(src) for src in code_cells]
-    export_src = EXPORT % (list(names), MAX_ELEMENTS, EXPORT_MIME)
-    # nbclient stores each executed cell back at its index: the export cell has its own, last
-    export_at = len(nb.cells)
-    nb.cells.append(nbformat.v4.new_code_cell(export_src))
-    total = {"n": 0, "flooded": False}
+    return prefix
+
+
+def _capped_client(nb, km, limits: Limits, export_at: int, cap: int, total: dict):
+    """nbclient's client, keeping at most ``cap`` bytes of the student's outputs (``total``
+    counts them and says whether they flooded); the export cell's output is always kept."""
+    from nbclient import NotebookClient
 
     class Client(NotebookClient):
         def output(self, outs, msg, display_id, cell_index):
@@ -483,10 +528,133 @@ def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str 
                 return None
             return super().output(outs, msg, display_id, cell_index)
 
+    return Client(nb, km=km, timeout=limits.cell, allow_errors=True, record_timing=False,
+                  interrupt_on_timeout=False, startup_timeout=60, kernel_name="sandbox")
+
+
+def _stopped(log: dict, state: dict, limits: Limits, i: int, what: str) -> None:
+    """The event of a kernel that stopped in (or after) code cell ``i``: the notebook's time
+    limit, or the kernel's death (``what`` says which)."""
+    if state["deadline_hit"]:
+        log["events"].append(f"notebook time limit of {limits.notebook:g} s reached in cell {i + 1}; "
+                             "the notebook was stopped")
+    else:
+        log["events"].append(what)
+
+
+def _run_cell(client, km, cell, i: int, limits: Limits, log: dict, state: dict):
+    """Execute one student cell: (status, the kernel is still busy), or None when it stopped."""
+    from jupyter_core.utils import run_sync
+    from nbclient.exceptions import CellControlSignal, CellTimeoutError, DeadKernelError
+
+    try:
+        client.execute_cell(cell, i)
+    except CellTimeoutError:
+        try:
+            run_sync(km.interrupt_kernel)()
+        except Exception:  # noqa: BLE001
+            pass
+        return f"time limit of {limits.cell:g} s reached in cell {i + 1}; the cell was interrupted", True
+    except (DeadKernelError, CellControlSignal, RuntimeError) as exc:
+        _stopped(log, state, limits, i, f"the kernel died (or exited) in code cell {i + 1}"
+                 + ("" if isinstance(exc, DeadKernelError) else f" ({type(exc).__name__})"))
+        log["cells"].append(dict(cell=i, status="stopped"))
+        return None
+    err = next((o for o in cell.get("outputs", []) if o.get("output_type") == "error"), None)
+    return ("ok" if err is None else f"error: {err.get('ename')}: {str(err.get('evalue'))[:200]}"), False
+
+
+def _export(client, export_src: str, export_at: int, i: int, names, limits: Limits, log: dict, state: dict) -> bool:
+    """Export the answers after code cell ``i`` into ``log``; False when the kernel stopped."""
+    import nbformat
+    from nbclient.exceptions import CellControlSignal, CellTimeoutError, DeadKernelError
+
+    ex = nbformat.v4.new_code_cell(export_src)
+    saved = client.timeout
+    try:
+        client.timeout = min(limits.cell, 30)
+        client.execute_cell(ex, export_at, store_history=False)
+    except CellTimeoutError:
+        return True
+    except (DeadKernelError, CellControlSignal, RuntimeError):
+        _stopped(log, state, limits, i, f"the kernel died (or exited) after code cell {i + 1}")
+        return False
+    finally:
+        client.timeout = saved
+    for o in ex.get("outputs", []):
+        payload = o.get("data", {}).get(EXPORT_MIME) if o.get("output_type") == "display_data" else None
+        if payload is not None:
+            log["answers"], log["meta"] = parse_export(payload, names)
+            log["exported_after"] = i + 1
+            break
+    return True
+
+
+def _run_cells(client, km, cells, export_src, export_at, names, limits, log, state, total, cap) -> None:
+    """Each student cell in turn, the answers exported after each one that finished."""
+    for i, cell in enumerate(cells):
+        state["cell"] = i
+        t0 = time.monotonic()
+        ran = _run_cell(client, km, cell, i, limits, log, state)
+        if ran is None:
+            break
+        status, busy = ran
+        if total["flooded"] and not log.get("flooded"):
+            log["events"].append(f"the output passed the cap of {cap} bytes in code cell {i + 1}; "
+                                 "everything printed from there on was discarded")
+            log["flooded"] = True
+        log["cells"].append(dict(cell=i, status=status, seconds=round(time.monotonic() - t0, 2)))
+        if not busy and not _export(client, export_src, export_at, i, names, limits, log, state):
+            break
+
+
+def _shut_down(km, cgroup, log: dict) -> None:
+    """End the kernel and everything it started (the cgroup), whatever state they are in."""
+    if cgroup is not None:
+        peak = cgroup.peak_memory()
+        if peak is not None:
+            log["peak_memory_mb"] = round(peak / 2**20)
+        cgroup.kill()
+    try:
+        km.provisioner.process.kill()
+    except Exception:  # noqa: BLE001
+        pass
+    try:
+        from jupyter_core.utils import run_sync
+
+        run_sync(km.cleanup_resources)()
+    except Exception:  # noqa: BLE001
+        pass
+    try:
+        km.context.destroy(linger=0)
+    except Exception:  # noqa: BLE001
+        pass
+
+
+def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str | None, cgroup: Cgroup | None,
+            workdir: Path, keep_outputs: bool = False, drop_uid: bool = True) -> dict:
+    """Run the student's code cells one by one in a sandboxed kernel; after each cell export the
+    answer variables. Returns the grader's own log: {cells, events, answers, meta}."""
+    import nbformat
+    from nbclient.exceptions import DeadKernelError
+
+    cap = int(limits.output_mb * 1e6)
+    rundir = workdir / "rt"
+    rundir.mkdir(mode=0o700)
+    os.chown(rundir, UID, GID)  # see the module's docstring: not owned by the kernel's outside uid
+    os.chmod(rundir, 0o777)
+    launch_env = _launch_env(workdir, bwrap, drop_uid)
+    km = kernel_manager(rundir, _prefixer(bwrap, launch_env, cgroup, limits, rundir))
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(src) for src in code_cells]
+    export_src = EXPORT % (list(names), MAX_ELEMENTS, EXPORT_MIME)
+    # nbclient stores each executed cell back at its index: the export cell has its own, last
+    export_at = len(nb.cells)
+    nb.cells.append(nbformat.v4.new_code_cell(export_src))
+    total = {"n": 0, "flooded": False}
     log = dict(cells=[], events=[], answers={}, meta={})
     state = {"cell": None, "deadline_hit": False}
-    client = Client(nb, km=km, timeout=limits.cell, allow_errors=True, record_timing=False,
-                    interrupt_on_timeout=False, startup_timeout=60, kernel_name="sandbox")
+    client = _capped_client(nb, km, limits, export_at, cap, total)
 
     def stop():
         state["deadline_hit"] = True
@@ -504,63 +672,8 @@ def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str 
         watchdog.start()
         extra = {} if launch_env is None else dict(env=launch_env, cwd=str(workdir / "home"))
         with client.setup_kernel(stdout=devnull, stderr=devnull, stdin=subprocess.DEVNULL, **extra):
-            from jupyter_core.utils import run_sync
-
             os.chmod(rundir, 0o555)  # sockets bound: the kernel can create nothing more here
-            busy = False
-            for i, cell in enumerate(nb.cells[:export_at]):
-                state["cell"] = i
-                t0 = time.monotonic()
-                try:
-                    client.execute_cell(cell, i)
-                    err = next((o for o in cell.get("outputs", []) if o.get("output_type") == "error"), None)
-                    status = "ok" if err is None else f"error: {err.get('ename')}: {str(err.get('evalue'))[:200]}"
-                    busy = False
-                except CellTimeoutError:
-                    status = f"time limit of {limits.cell:g} s reached in cell {i + 1}; the cell was interrupted"
-                    busy = True
-                    try:
-                        run_sync(km.interrupt_kernel)()
-                    except Exception:  # noqa: BLE001
-                        pass
-                except (DeadKernelError, CellControlSignal, RuntimeError) as exc:
-                    if state["deadline_hit"]:
-                        log["events"].append(f"notebook time limit of {limits.notebook:g} s reached in cell {i + 1}; "
-                                             "the notebook was stopped")
-                    else:
-                        log["events"].append(f"the kernel died (or exited) in code cell {i + 1}"
-                                             + ("" if isinstance(exc, DeadKernelError) else f" ({type(exc).__name__})"))
-                    log["cells"].append(dict(cell=i, status="stopped"))
-                    break
-                if total["flooded"] and not log.get("flooded"):
-                    log["events"].append(f"the output passed the cap of {cap} bytes in code cell {i + 1}; "
-                                         "everything printed from there on was discarded")
-                    log["flooded"] = True
-                log["cells"].append(dict(cell=i, status=status, seconds=round(time.monotonic() - t0, 2)))
-                if busy:
-                    continue
-                ex = nbformat.v4.new_code_cell(export_src)
-                try:
-                    saved = client.timeout
-                    client.timeout = min(limits.cell, 30)
-                    client.execute_cell(ex, export_at, store_history=False)
-                except CellTimeoutError:
-                    continue
-                except (DeadKernelError, CellControlSignal, RuntimeError):
-                    if state["deadline_hit"]:
-                        log["events"].append(f"notebook time limit of {limits.notebook:g} s reached in cell {i + 1}; "
-                                             "the notebook was stopped")
-                    else:
-                        log["events"].append(f"the kernel died (or exited) after code cell {i + 1}")
-                    break
-                finally:
-                    client.timeout = saved
-                for o in ex.get("outputs", []):
-                    payload = o.get("data", {}).get(EXPORT_MIME) if o.get("output_type") == "display_data" else None
-                    if payload is not None:
-                        log["answers"], log["meta"] = parse_export(payload, names)
-                        log["exported_after"] = i + 1
-                        break
+            _run_cells(client, km, nb.cells[:export_at], export_src, export_at, names, limits, log, state, total, cap)
     except (DeadKernelError, RuntimeError, TimeoutError, OSError) as exc:
         if state["deadline_hit"]:
             log["events"].append(f"notebook time limit of {limits.notebook:g} s reached while starting the kernel")
@@ -568,25 +681,7 @@ def execute(code_cells: list[str], names: list[str], limits: Limits, bwrap: str 
             log["events"].append(f"the kernel could not be started ({type(exc).__name__}: {str(exc)[:200]})")
     finally:
         watchdog.cancel()
-        if cgroup is not None:
-            peak = cgroup.peak_memory()
-            if peak is not None:
-                log["peak_memory_mb"] = round(peak / 2**20)
-            cgroup.kill()
-        try:
-            km.provisioner.process.kill()
-        except Exception:  # noqa: BLE001
-            pass
-        try:
-            from jupyter_core.utils import run_sync as _rs
-
-            _rs(km.cleanup_resources)()
-        except Exception:  # noqa: BLE001
-            pass
-        try:
-            km.context.destroy(linger=0)
-        except Exception:  # noqa: BLE001
-            pass
+        _shut_down(km, cgroup, log)
         if devnull is not None:
             devnull.close()
     log["seconds"] = round(time.monotonic() - t_start, 2)
