@@ -65,7 +65,7 @@ from concurrent.futures import ThreadPoolExecutor
 from contextlib import redirect_stdout
 from pathlib import Path
 
-from smallpert.hashing import files_digest
+from smallpert.hashing import files_digest, text_digest
 
 from . import grade_sandbox as sandbox
 from .grade_sandbox import Limits  # noqa: F401 - part of this tool's interface
@@ -525,7 +525,7 @@ def similarity_flags(results: list[dict], threshold: float) -> dict[str, list[st
             by_ex.setdefault(r["exercise"], []).append(r)
     with tempfile.TemporaryDirectory(prefix="grade-sim-") as tmp:
         def fp(name, code, boilerplate=None):
-            p = Path(tmp) / f"{hashlib.sha256(name.encode()).hexdigest()[:16]}.py"
+            p = Path(tmp) / f"{text_digest(name)[:16]}.py"
             p.write_text(code)
             return CodeFingerprint(str(p), 25, 1, boilerplate=boilerplate, language="python")
 

@@ -54,6 +54,6 @@ class ArgumentTypeError(SmallpertError, TypeError):
 
 
 class ProjectNotFoundError(SmallpertError, FileNotFoundError):
-    """The project folder (the checkout holding ``lib/smallpert/`` and ``data/``) cannot be
+    """The project folder (the checkout holding ``lib/smallpert/``) cannot be
     found; the message says where smallpert looked and how to point it there
     (``SMALLPERT_PROJECT``)."""

@@ -1,7 +1,7 @@
 """Where the project's folders are: the one place that knows the layout of the checkout.
 
-The project is the folder that holds ``lib/smallpert/`` and ``data/`` (the checkout, a
-student pack, a Gradescope source folder). :func:`project_root` finds it, in this order: the
+The project is the folder that holds the library's sources, ``lib/smallpert/`` (the checkout,
+a student pack, a Gradescope source folder, the build's tiny test trees). :func:`project_root` finds it, in this order: the
 folder ``SMALLPERT_PROJECT`` names; the folder above this package (an editable install, or
 the library run from the checkout); the current folder or one above it (an installed package
 used from inside the project). Nothing found is a :class:`~smallpert.errors.ProjectNotFoundError`
@@ -25,9 +25,8 @@ PROJECT_ENV = "SMALLPERT_PROJECT"
 
 
 def is_project(folder) -> bool:
-    """Whether ``folder`` is a project folder: it holds ``lib/smallpert/`` and ``data/``."""
-    folder = Path(folder)
-    return (folder / "lib" / "smallpert").is_dir() and (folder / "data").is_dir()
+    """Whether ``folder`` is a project folder: it holds ``lib/smallpert/``."""
+    return (Path(folder) / "lib" / "smallpert").is_dir()
 
 
 def project_root() -> Path:
@@ -43,14 +42,14 @@ def project_root() -> Path:
     if named:
         if not is_project(named):
             raise ProjectNotFoundError(f"{PROJECT_ENV}={named!r} is not a smallpert project folder "
-                                       "(it must hold lib/smallpert/ and data/)")
+                                       "(it must hold lib/smallpert/)")
         return Path(named).resolve()
     here, cwd = Path(__file__).resolve().parent, Path.cwd().resolve()
     for folder in (*here.parents, cwd, *cwd.parents):
         if is_project(folder):
             return folder
     raise ProjectNotFoundError(
-        f"cannot find the smallpert project folder (one holding lib/smallpert/ and data/) above "
+        f"cannot find the smallpert project folder (one holding lib/smallpert/) above "
         f"the package ({here}) or the current folder ({cwd}); run from inside the project or set "
         f"{PROJECT_ENV} to it")
 

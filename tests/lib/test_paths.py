@@ -1,4 +1,4 @@
-"""smallpert.paths finds the project folder by what it holds (lib/smallpert/ and data/), not
+"""smallpert.paths finds the project folder by what it holds (lib/smallpert/), not
 by counting folders up from the package: an installed copy of the package, away from any
 project, finds it from the current folder or SMALLPERT_PROJECT, else fails saying so."""
 
@@ -18,7 +18,6 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def fake_project(folder: Path) -> Path:
     (folder / "lib" / "smallpert").mkdir(parents=True)
-    (folder / "data").mkdir()
     return folder
 
 
@@ -35,7 +34,7 @@ def test_the_variable_names_the_project(tmp_path, monkeypatch):
 
 def test_a_variable_naming_no_project_is_a_clear_error(tmp_path, monkeypatch):
     monkeypatch.setenv("SMALLPERT_PROJECT", str(tmp_path))
-    with pytest.raises(ProjectNotFoundError, match="SMALLPERT_PROJECT=.*lib/smallpert/ and data/") as e:
+    with pytest.raises(ProjectNotFoundError, match="SMALLPERT_PROJECT=.*lib/smallpert/") as e:
         project_root()
     assert isinstance(e.value, SmallpertError)
 
