@@ -22,8 +22,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tests"))
-from browser_env import CHROMIUM, FLAGS, LOCAL  # noqa: E402
+from tests.browser_env import CHROMIUM, FLAGS, LOCAL
 
 pytestmark = pytest.mark.grading
 EX = "ex16-6"

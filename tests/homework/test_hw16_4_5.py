@@ -8,7 +8,6 @@ varies, no reference value in the checker) cover these two exercises as well.
 """
 
 import math
-import sys
 from pathlib import Path
 
 import jupytext
@@ -20,9 +19,8 @@ from smallpert.course import homework
 from smallpert.course.homework import ANSWERS, MC, N_VARIANTS, variant_index
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
-import grade  # noqa: E402
-import homework_reference as ref  # noqa: E402
+from tools import grade
+from tools import homework_reference as ref
 
 pytestmark = pytest.mark.grading
 ALL = range(0, N_VARIANTS + 1)
