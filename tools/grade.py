@@ -121,6 +121,35 @@ _VERIFIED: dict[str, dict] = {}
 _VERIFY_LOCK = threading.Lock()
 
 
+def _rel(p: Path):
+    return p.relative_to(ROOT) if p.is_relative_to(ROOT) else p
+
+
+def spec_problems(ex: str, spec: dict, master: Path) -> list[str]:
+    """How an autograder file differs from what its master gives: the tests with their points
+    and code, the written answers, the exercise's name, the answer names; [] when it agrees."""
+    from smallpert.course.homework import ANSWERS
+
+    from . import homework as hw
+
+    nb = hw.read_master(master)
+    keys = ("test", "points", "code")
+    got = [{k: t.get(k) for k in keys} for t in spec.get("tests", [])]
+    want = [{k: t.get(k) for k in keys} for t in hw.tests_of(nb)]
+    problems = []
+    manual = [{k: t.get(k) for k in ("test", "points")} for t in spec.get("manual", [])]
+    if manual != [{k: t[k] for k in ("test", "points")} for t in hw.manual_of(nb)]:
+        problems.append("its written answers graded by hand differ from the master's")
+    if got != want:
+        diff = next((w["test"] for g, w in zip(got, want, strict=False) if g != w), None) or "the number of tests"
+        problems.append(f"its tests differ from the master's ({diff})")
+    if spec.get("exercise") != ex:
+        problems.append(f"it names exercise {spec.get('exercise')!r}")
+    if ex in ANSWERS and list(spec.get("answers", [])) != list(ANSWERS[ex]):
+        problems.append("its answer names differ from smallpert.course.homework.ANSWERS")
+    return problems
+
+
 def verified_spec(ex: str) -> dict:
     """The autograder file of ``ex``, after checking that its tests, points and answer names
     are what the master gives (a file changed by hand or by a submission is refused)."""
@@ -128,37 +157,15 @@ def verified_spec(ex: str) -> dict:
         if ex in _VERIFIED:
             return _VERIFIED[ex]
         path = AUTOGRADER / f"{ex}.json"
-
-        def rel(p):
-            return p.relative_to(ROOT) if p.is_relative_to(ROOT) else p
-
         master = MASTERS / f"{ex}.md"
         if not path.is_file() or path.is_symlink():
-            raise Refused(f"unknown exercise {ex!r} (no autograder file {rel(path)})")
+            raise Refused(f"unknown exercise {ex!r} (no autograder file {_rel(path)})")
         spec = json.loads(path.read_text())
-        if master.is_file():
-            from . import homework as hw
-
-            from smallpert.course.homework import ANSWERS
-
-            want = hw.tests_of(hw.read_master(master))
-            got = [{k: t.get(k) for k in ("test", "points", "code")} for t in spec.get("tests", [])]
-            want = [{k: t.get(k) for k in ("test", "points", "code")} for t in want]
-            problems = []
-            manual = [{k: t.get(k) for k in ("test", "points")} for t in spec.get("manual", [])]
-            if manual != [{k: t[k] for k in ("test", "points")} for t in hw.manual_of(hw.read_master(master))]:
-                problems.append("its written answers graded by hand differ from the master's")
-            if got != want:
-                diff = next((w["test"] for g, w in zip(got, want, strict=False) if g != w), None) or "the number of tests"
-                problems.append(f"its tests differ from the master's ({diff})")
-            if spec.get("exercise") != ex:
-                problems.append(f"it names exercise {spec.get('exercise')!r}")
-            if ex in ANSWERS and list(spec.get("answers", [])) != list(ANSWERS[ex]):
-                problems.append("its answer names differ from smallpert.course.homework.ANSWERS")
-            if problems:
-                raise SystemExit(f"grade: {rel(path)} does not match {rel(master)}: "
-                                 f"{'; '.join(problems)}. Rebuild it with `make homework` "
-                                 f"(python -m tools.homework --all {ex}) before grading.")
+        problems = spec_problems(ex, spec, master) if master.is_file() else []
+        if problems:
+            raise SystemExit(f"grade: {_rel(path)} does not match {_rel(master)}: "
+                             f"{'; '.join(problems)}. Rebuild it with `make homework` "
+                             f"(python -m tools.homework --all {ex}) before grading.")
         _VERIFIED[ex] = spec
         return spec
 

@@ -590,27 +590,35 @@ class Checker:
             if self._hit(f"{name}[]", arr):
                 return f"{name}: right"
             raise CheckFailure(f"{name}: not the right choice; read the question again and the section it cites.")
-        rows = None
-        if spec.rows and self._only and self._only.startswith(name + "["):
-            rows = [self._only[len(name) + 1:-1]]
+        row = self._only_row(name, spec)
         bad = self._wrong_entries(name, spec, arr)
-        if rows is not None:
-            i = spec.rows.index(rows[0])
+        if row is not None:
+            i = spec.rows.index(row)
             bad = [b for b in bad if b.startswith(f"{name}[{i},")]
         tol = self._tolerance(spec)
         if not bad:
-            what = f"{name} row {rows[0]}" if rows else name
-            return f"{what}: ok (within {tol})"
+            return f"{name if row is None else f'{name} row {row}'}: ok (within {tol})"
+        raise CheckFailure(self._failure(name, spec, arr, bad, tol))
+
+    def _only_row(self, name: str, spec) -> str | None:
+        """The one row of a matrix answer this check is limited to (``check("A_lon[q]", ...)``)."""
+        if spec.rows and self._only and self._only.startswith(name + "["):
+            return self._only[len(name) + 1:-1]
+        return None
+
+    def _failure(self, name: str, spec, arr, bad: list[str], tol: str) -> str:
+        """What a wrong answer is told: the hint of a classic mistake it matches, else the wrong
+        rows of a matrix in words, else how many entries are off; never a reference value."""
         for kind in spec.mistakes:
             if not self._wrong_entries(name, spec, arr, kind):
-                raise CheckFailure(f"{name}: not within {tol} of the right value. Hint: {HINTS[kind]}")
+                return f"{name}: not within {tol} of the right value. Hint: {HINTS[kind]}"
         if spec.rows:
-            raise CheckFailure(f"{name}: " + self._describe_rows(name, spec, bad))
+            return f"{name}: " + self._describe_rows(name, spec, bad)
         found = f"found {_fmt(arr)}{' ' + spec.unit if spec.unit else ''}, which is" if arr.size <= 16 else ""
         where = ""
         if arr.ndim >= 1 and arr.size > 1 and len(bad) < len(entries(name, spec, arr)):
             where = f" ({len({b.split('.')[0] for b in bad})} of the entries checked are off)"
-        raise CheckFailure(f"{name}: {found or 'it is'} not within {tol} of the right value{where}.")
+        return f"{name}: {found or 'it is'} not within {tol} of the right value{where}."
 
     @staticmethod
     def _describe_rows(name, spec, bad):
