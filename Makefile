@@ -151,8 +151,9 @@ test-grading: $(DEV_STAMP)
 # every explorable moved by its slider (tests/book/test_explorables_browser.py), the
 # accessibility checks (tests/book/test_a11y.py: axe-core, alt text, 320 px reflow, ...) and the
 # student's pages read as a textbook (tests/book/test_student_pages.py), on two workers, each
-# with its own browser (two cores, two renderers); the site is brought up to date first
-# (incremental; not with SKIP=browser).
+# with its own browser; every page is loaded once for test_browser.py and test_a11y.py
+# together, the workers sharing out the pages (tests/browser_env.py); the site is brought up
+# to date first (incremental; not with SKIP=browser).
 test-browser: $(DEV_STAMP) $(if $(filter browser,$(SKIPPED)),,html)
 	$(PY) -m pytest -q $(JUNIT) -p no:cacheprovider -rs -n 2 --dist loadfile tests/book/test_a11y.py tests/book/test_browser.py tests/book/test_explorables_browser.py tests/book/test_student_pages.py
 

@@ -1,8 +1,8 @@
 """Accessibility of the HTML book (WCAG 2.1 A and AA), every page opened from file:// in
-headless Chromium (Debian's, driven by Playwright), offline, as tests/book/test_browser.py does,
-in a file of its own so that `make test-browser` runs it beside the other checks (two
-workers): axe-core (vendored, tests/vendor/axe-core) on every page; every figure image has a
-real text alternative; at 320 CSS px no page scrolls sideways (WCAG 1.4.10 Reflow); no table
+headless Chromium (Debian's, driven by Playwright), offline, in the same page pass as
+tests/book/test_browser.py (each page is loaded once for both files, tests/browser_env.py):
+axe-core (vendored, tests/vendor/axe-core) on every page; every figure image has a real text
+alternative; at 320 CSS px no page scrolls sideways (WCAG 1.4.10 Reflow); no table
 cell a student reads is a program identifier; every equation, section, table or figure
 number in the prose that has a target in the book is a link.
 
@@ -20,13 +20,12 @@ from pathlib import Path
 
 import pytest
 
-from tests.browser_env import CHROMIUM, FLAGS, LOCAL, SITE
+from tests.browser_env import CHROMIUM, SITE, register_step, site_pass
 
 AXE = Path(__file__).resolve().parents[1] / "vendor" / "axe-core" / "axe.min.js"
 AXE_VERSION = "4.14.1"
 AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
 NARROW = 320  # CSS px, WCAG 1.4.10
-
 # The instructors' part (derivations checked, validation, errata): not "tables a student
 # reads" nor student prose. Pages are named by their file stem.
 INSTRUCTOR_PAGES = {"16-7a-stability-derivatives", "16-7b-other-aircraft", "16-8a-validation-cr2144",
@@ -36,9 +35,8 @@ INSTRUCTOR_PAGES = {"16-7a-stability-derivatives", "16-7b-other-aircraft", "16-8
 # typeset tables, {eq}/{ref} links): the lead shrinks these sets as the chapters are merged;
 # a page that passes must be removed (test_exemptions_are_current fails otherwise).
 ALT_EXEMPT: set[str] = set()
-IDENTIFIER_EXEMPT = {"16-9-flying-qualities", "data-and-sources"}
-EQREF_EXEMPT = {"16-3-aerodynamic-actions", "16-5-separation", "16-6-modes-and-stability",
-                "16-8-lateral-directional-dynamics", "16-9-flying-qualities", "16-exercises"}
+IDENTIFIER_EXEMPT: set[str] = set()
+EQREF_EXEMPT = {"16-8-lateral-directional-dynamics", "16-exercises"}
 STRICT = os.environ.get("SMALLPERT_A11Y_STRICT") == "1"
 
 # axe-core 4.x on the page, WCAG 2.1 A and AA rules only; violations with a few targets each.
@@ -136,40 +134,26 @@ REFLOW = r"""
 """
 
 
-def _pages() -> list[Path]:
-    """Every page of the site but the bare redirect that index.html is."""
-    return sorted(p for p in SITE.rglob("*.html") if "_static" not in p.parts
-                  and 'http-equiv="Refresh"' not in p.read_text(encoding="utf-8")[:500])
+# On every page, in the site's one page pass (tests/browser_env.py), after test_browser.py's
+# inspection: the content checks at 1280 px, then axe (which empties the formulas' drawings),
+# then the reflow at 320 px.
+register_step("content", CONTENT, order=1)
+register_step("axe", AXE_RUN, order=2, arg=AXE_TAGS, before=AXE)
+register_step("reflow", REFLOW, order=3, width=NARROW)
 
 
 @pytest.fixture(scope="module")
 def book():
     """{"pages": {page: results}}: axe's violations, the content checks at 1280 px, the reflow
-    at 320 px, for every page, all in one browser session."""
+    at 320 px, for every page, from the site's page pass."""
     if not (SITE / "index.html").is_file():
         pytest.skip(f"accessibility check skipped: no built site at {SITE} (run `make html`)")
     if not Path(CHROMIUM).is_file():
         pytest.skip(f"accessibility check skipped: no chromium at {CHROMIUM} (apt-get install -y chromium)")
-    sync_api = pytest.importorskip("playwright.sync_api")
+    pytest.importorskip("playwright.async_api")
     pages = {}
-    with sync_api.sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
-        context = browser.new_context(viewport={"width": 1280, "height": 900}, service_workers="block")
-        context.add_init_script(path=str(AXE))
-        context.route(lambda url: not url.startswith(LOCAL), lambda route: route.abort())
-        page = context.new_page()
-        for path in _pages():
-            name = str(path.relative_to(SITE))
-            page.goto(path.as_uri(), wait_until="load")
-            page.evaluate("async () => { if (window.MathJax && MathJax.startup) await MathJax.startup.promise; }")
-            result = {"axe": page.evaluate(AXE_RUN, AXE_TAGS)}
-            result.update(page.evaluate(CONTENT))
-            page.set_viewport_size({"width": NARROW, "height": 900})
-            page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
-            result["reflow"] = page.evaluate(REFLOW)
-            page.set_viewport_size({"width": 1280, "height": 900})
-            pages[name] = result
-        browser.close()
+    for name, r in site_pass()["pages"].items():
+        pages[name] = {"axe": r["axe"], **r["content"], "reflow": r["reflow"]}
     return {"pages": pages}
 
 

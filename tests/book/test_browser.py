@@ -4,7 +4,8 @@ the machine refused and recorded.
 
 Needs the built site (`make html`; `make test` builds it first) and /usr/bin/chromium
 (`apt-get install -y chromium`); without either the tests skip and say why. All pages load
-in one browser session; each is inspected after MathJax has finished.
+in one browser session, once for this file and tests/book/test_a11y.py (the site's page pass
+of tests/browser_env.py); each is inspected after MathJax has finished.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.browser_env import CHROMIUM, FLAGS, LOCAL, SITE
+from tests.browser_env import CHROMIUM, SITE, register_step, site_pass
 
 # One pass over the rendered DOM; returns what the tests below assert on. Text inside
 # code (pre, code), scripts, styles and typeset math (mjx-container) is not prose.
@@ -65,44 +66,22 @@ async () => {
 """
 
 
-def _pages() -> list[Path]:
-    """Every page of the site but the bare redirect that index.html is."""
-    return sorted(p for p in SITE.rglob("*.html") if "_static" not in p.parts
-                  and 'http-equiv="Refresh"' not in p.read_text(encoding="utf-8")[:500])
+register_step("inspect", INSPECT, order=0)
 
 
 @pytest.fixture(scope="module")
 def book():
-    """{page: inspection} for every page, plus the requests and console errors seen."""
+    """{page: inspection} for every page, plus the requests and console errors seen (the
+    site's one page pass, tests/browser_env.py)."""
     if not (SITE / "index.html").is_file():
         pytest.skip(f"browser check skipped: no built site at {SITE} (run `make html`)")
     if not Path(CHROMIUM).is_file():
         pytest.skip(f"browser check skipped: no chromium at {CHROMIUM} "
                     "(apt-get install -y chromium)")
-    sync_api = pytest.importorskip("playwright.sync_api")
-    outside, failed, console = [], [], []
-    pages = {}
-    with sync_api.sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
-        context = browser.new_context(viewport={"width": 1280, "height": 900},
-                                      service_workers="block")
-
-        def refuse(route):
-            outside.append(route.request.url)
-            route.abort()
-
-        context.route(lambda url: not url.startswith(LOCAL), refuse)
-        page = context.new_page()
-        page.on("requestfailed", lambda r: failed.append(r.url))
-        page.on("console", lambda m: console.append(f"{m.type}: {m.text}")
-                if m.type == "error" else None)
-        page.on("pageerror", lambda e: console.append(f"pageerror: {e}"))
-        for path in _pages():
-            name = str(path.relative_to(SITE))
-            page.goto(path.as_uri(), wait_until="load")
-            pages[name] = page.evaluate(INSPECT)
-        browser.close()
-    return {"pages": pages, "outside": outside, "failed": failed, "console": console}
+    pytest.importorskip("playwright.async_api")
+    site = site_pass()
+    return {"pages": {name: r["inspect"] for name, r in site["pages"].items()},
+            "outside": site["outside"], "failed": site["failed"], "console": site["console"]}
 
 
 def _offenders(book, key):

@@ -11,6 +11,7 @@ the one `make html` built (make test-browser builds it first).
 from __future__ import annotations
 
 import re
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -49,10 +50,19 @@ PAGES = _student_pages()
 
 
 def _article(page: str):
-    bs4 = pytest.importorskip("bs4")
+    pytest.importorskip("bs4")
     path = SITE / f"{page}.html"
     if not path.is_file():
         pytest.skip(f"no HTML book at {SITE}: run `make html` first")
+    return _parsed(path)
+
+
+@cache
+def _parsed(path: Path):
+    """The page's article, parsed once for all the tests that read it (the chapter pages with
+    explorables are megabytes of HTML: parsing one takes about a second). Read only."""
+    import bs4
+
     soup = bs4.BeautifulSoup(path.read_text(encoding="utf-8"), "html.parser")
     return soup.find("article") or soup
 
@@ -60,6 +70,16 @@ def _article(page: str):
 def _prose(article) -> tuple[str, list[str]]:
     """The page's prose (paragraphs, list items, headings, captions) outside code, outputs,
     math, tables and Source notes; and the texts of the Source notes."""
+    key = id(article)
+    if key not in _PROSE:
+        _PROSE[key] = _prose_of(article)
+    return _PROSE[key]
+
+
+_PROSE: dict[int, tuple[str, list[str]]] = {}  # by the cached article's id: one per page
+
+
+def _prose_of(article) -> tuple[str, list[str]]:
     import copy
 
     art = copy.copy(article)
