@@ -133,8 +133,11 @@ async def _visit(steps, pages, folder: Path, tabs: int) -> None:
                     await page.set_viewport_size({"width": s["width"], "height": default["height"]})
                     await page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
                 result[name] = await page.evaluate(s["script"], s["arg"])
-                if s["width"]:
+                if s["width"] and name != steps[-1][0]:
                     await page.set_viewport_size(default)
+            if steps[-1][1]["width"]:  # back at the default on an empty page: no relayout of this one
+                await page.goto("about:blank")
+                await page.set_viewport_size(default)
             tmp = folder / f"{i}.tmp-{os.getpid()}"
             tmp.write_text(json.dumps({"steps": result, **log}), encoding="utf-8")
             tmp.replace(folder / f"{i}.json")

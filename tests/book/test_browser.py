@@ -25,7 +25,8 @@ async () => {
   }
   const imgs = [...document.images];
   imgs.forEach(i => { i.loading = "eager"; });
-  await Promise.all(imgs.map(i => i.decode().catch(() => null)));
+  // loaded or failed (decoding them all would rasterize every figure: seconds of CPU)
+  await Promise.all(imgs.map(i => i.complete ? null : new Promise(r => { i.onload = i.onerror = r; })));
   const SKIP = "pre, code, script, style, textarea, mjx-container, svg, .pdf-skip";
   const rawTex = [], tableText = [];
   const TEX = /\\[A-Za-z]+|\\[()\[\]]|\$[^$\s][^$]*\$|\$\$/;
