@@ -69,9 +69,18 @@ def _shared_pass(key) -> dict:
     import tempfile
     import time
 
-    run = os.environ.get("PYTEST_XDIST_TESTRUNUID") or f"pid{os.getpid()}"
-    folder = Path(tempfile.gettempdir()) / f"smallpert-site-pass-{run}-{hashlib.sha256(repr(key).encode()).hexdigest()[:12]}"
-    folder.mkdir(parents=True, exist_ok=True)
+    import shutil
+
+    base = Path(tempfile.gettempdir())
+    for old in base.glob("smallpert-site-pass-*"):  # left by runs that ended long ago
+        if time.time() - old.stat().st_mtime > 3600:
+            shutil.rmtree(old, ignore_errors=True)
+    run = os.environ.get("PYTEST_XDIST_TESTRUNUID")
+    if run:  # this run's workers, this set of steps
+        folder = base / f"smallpert-site-pass-{run}-{hashlib.sha256(repr(key).encode()).hexdigest()[:12]}"
+        folder.mkdir(exist_ok=True)
+    else:  # a process alone: nothing to share
+        folder = Path(tempfile.mkdtemp(prefix="smallpert-site-pass-"))
     pages = site_pages()
     tabs = 1 if os.environ.get("PYTEST_XDIST_WORKER") else 2
     asyncio.run(_visit(sorted(STEPS.items(), key=lambda s: s[1]["order"]), pages, folder, tabs))
@@ -83,6 +92,9 @@ def _shared_pass(key) -> dict:
                 raise TimeoutError(f"site pass: {path.name}, claimed by another worker, has no result in {folder}")
             time.sleep(0.2)
         results[str(path.relative_to(SITE))] = json.loads(done.read_text(encoding="utf-8"))
+    (folder / f"read-{os.getpid()}").touch()
+    if not run or len(list(folder.glob("read-*"))) >= int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1")):
+        shutil.rmtree(folder, ignore_errors=True)  # every worker has its copy
     return {"pages": {name: r["steps"] for name, r in results.items()},
             **{log: [x for r in results.values() for x in r[log]] for log in ("outside", "failed", "console")}}
 
