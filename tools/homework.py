@@ -333,9 +333,12 @@ def main(argv=None) -> int:
             return 2
         masters = [p for p in masters if p.stem in args.exercises]
     path = project.homework_state
-    state = json.loads(path.read_text()) if path.exists() and not args.all else {}
+    # the record of every exercise is kept: `--all ex16-6` rebuilds ex16-6 and forgets no other
+    state = json.loads(path.read_text()) if path.exists() else {}
+    state = {ex: key for ex, key in state.items() if ex in {p.stem for p in find_masters(project)}}
     keys = build_keys(project, masters)
-    stale = [p for p in masters if state.get(p.stem) != keys[p.stem] or not is_built(project, p.stem)]
+    stale = [p for p in masters
+             if args.all or state.get(p.stem) != keys[p.stem] or not is_built(project, p.stem)]
     if not stale:
         print("homework: up to date")
         return 0

@@ -514,14 +514,16 @@ def test_forgotten_student_id_is_one_message_in_a_real_kernel():
 
 def test_build_byte_identical_and_incremental(tmp_path):
     """One exercise rebuilt into a scratch folder equals the committed files; a second run
-    is a no-op."""
+    is a no-op; rebuilding one with --all forgets no other exercise's record."""
+    (tmp_path / ".build-state.json").write_text('{"ex16-2": "kept", "ex16-0": "no such master"}')
     cmd = [sys.executable, "-m", "tools.homework", "ex16-6", "--out", str(tmp_path)]
-    r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    r = subprocess.run([*cmd, "--all"], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
+    assert set(json.loads((tmp_path / ".build-state.json").read_text())) == {"ex16-2", "ex16-6"}
     for kind, ext in (("student", "ipynb"), ("solutions", "ipynb"), ("autograder", "json"), ("checks", "json")):
         assert (tmp_path / kind / f"ex16-6.{ext}").read_bytes() == \
             (ROOT / "book" / "homework" / kind / f"ex16-6.{ext}").read_bytes(), kind
-    again = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    again = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert "up to date" in again.stdout
     shutil.rmtree(tmp_path / "checks")
 
