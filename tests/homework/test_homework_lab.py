@@ -128,8 +128,12 @@ def test_release_in_jupyterlab(lab):
                 "n => [...document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-CodeCell "
                 ".jp-InputPrompt')].filter(p => /\\[\\d+\\]/.test(p.textContent)).length === n",
                 arg=n_code, timeout=60000)
-            errors = nb.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']")
-            msgs = errors.all_inner_texts()
+            # textContent, not innerText: JupyterLab skips rendering the cells out of view
+            # (content-visibility), and innerText of those is empty
+            stderr = ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']"
+            page.wait_for_function(f"() => [...document.querySelectorAll({stderr!r})].every(e => e.textContent.trim())",
+                                   timeout=30000)
+            msgs = page.locator(stderr).evaluate_all("els => els.map(e => e.textContent)")
             tests = nb.locator(".jp-CodeCell:has(.jp-OutputArea-output[data-mime-type="
                                "'application/vnd.jupyter.stderr'])").count()
             assert len(msgs) >= 3 and tests == len(msgs), msgs  # one message per failing check cell
