@@ -182,16 +182,19 @@ def test_hw16_5_coupling_against_the_library_16_26():
     sy = {s.name: s for e in eqs for s in e.free_symbols}
     rates = [sy[r"\dot{p}"], sy[r"\dot{q}"], sy[r"\dot{r}"]]
     moments = {s: 0 for n, s in sy.items() if n.startswith(r"\Delta")}
+    # solved once with the inertias and P0 as symbols (the equations are linear in the rates),
+    # then evaluated per variant
+    sol = sym.solve([e.subs({sy["Q_0"]: 0, sy["R_0"]: 0, **moments}) for e in eqs], rates, dict=True)[0]
+    pitch = [sym.diff(sol[rates[1]], sy[x]) for x in ("p", "r")]
+    lat = [sym.diff(sol[rates[j]], sy["q"]) for j in (0, 2)]
     for k in ALL:
         v = homework.variant("hw16-5", index=k)
         r, _ = refs("hw16-5", k)
         fc = homework.flight_condition(v)
         for P0, scale in ((math.radians(v["P0_deg_s"]), 1.0), (0.0, 0.0)):
-            vals = {sy["I_xx"]: fc.Ixx, sy["I_yy"]: fc.Iyy, sy["I_zz"]: fc.Izz, sy["I_xz"]: fc.Ixz,
-                    sy["P_0"]: P0, sy["Q_0"]: 0, sy["R_0"]: 0, **moments}
-            sol = sym.solve([e.subs(vals) for e in eqs], rates, dict=True)[0]
-            got_pitch = [float(sym.diff(sol[rates[1]], sy[x])) for x in ("p", "r")]
-            got_lat = [float(sym.diff(sol[rates[j]], sy["q"])) for j in (0, 2)]
+            vals = {sy["I_xx"]: fc.Ixx, sy["I_yy"]: fc.Iyy, sy["I_zz"]: fc.Izz, sy["I_xz"]: fc.Ixz, sy["P_0"]: P0}
+            got_pitch = [float(c.subs(vals)) for c in pitch]
+            got_lat = [float(c.subs(vals)) for c in lat]
             assert np.allclose(got_pitch, scale * r["c_pitch"], rtol=1e-10, atol=1e-15), k
             assert np.allclose(got_lat, scale * r["c_lat"], rtol=1e-10, atol=1e-15), k
 
