@@ -145,8 +145,10 @@ test-build: $(DEV_STAMP)
 # solutions' full marks, and adversarial submissions graded in their sandboxes. One worker
 # a file (`--dist loadfile`): the adversarial set is graded once, by the worker of its file.
 # tests/homework/test_homework_lab.py opens a release in a real JupyterLab in headless Chromium.
+# The whole folder runs, so that a new homework test file cannot be left out (a test of
+# tests/tools/test_tools_package.py checks that every file marked grading lives there).
 test-grading: $(DEV_STAMP)
-	$(PY) -m pytest -q -rs $(JUNIT) -p no:cacheprovider -n 2 --dist loadfile -m grading tests/homework/test_grading.py tests/homework/test_homework.py tests/homework/test_student_pack.py tests/homework/test_gradescope.py tests/homework/test_homework_lab.py
+	$(PY) -m pytest -q -rs $(JUNIT) -p no:cacheprovider -n 2 --dist loadfile -m grading tests/homework
 
 # Every page of the HTML book in headless Chromium, offline (tests/book/test_browser.py), and
 # every explorable moved by its slider (tests/book/test_explorables_browser.py), the

@@ -61,3 +61,14 @@ def test_bench_scripts_run_in_the_kernels_environment(tmp_path):
     assert script == kernel
     assert kernel["MATPLOTLIBRC"] == str(ROOT / "matplotlibrc") and kernel["SMALLPERT_BOOK_DIR"] == str(tmp_path)
     assert kernel["PYTHONPATH"].split(":")[0] == str(ROOT / "lib")
+
+
+def test_every_grading_test_runs_in_make_test_grading():
+    """make test-suite deselects the tests marked grading, and make test-grading runs the folder
+    tests/homework: a file marked grading anywhere else would run in neither."""
+    root = Path(__file__).resolve().parents[2]
+    marked = {p.relative_to(root).as_posix() for p in (root / "tests").rglob("test_*.py")
+              if re.search(r"pytest\.mark\.grading", p.read_text(encoding="utf-8"))}
+    assert marked and all(m.startswith("tests/homework/") for m in marked), sorted(marked)
+    recipe = re.search(r"^test-grading:.*\n\t(.*)$", (root / "Makefile").read_text(), re.M)[1]
+    assert re.search(r"-m grading tests/homework(\s|$)", recipe), recipe
