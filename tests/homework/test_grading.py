@@ -479,8 +479,9 @@ def test_forbidden_calls_scanned():
 
 
 def test_parse_export_rejects_malformed():
-    from tools import grade_sandbox as gs
     import numpy as np
+
+    from tools import grade_sandbox as gs
 
     good = dict(dtype="<f8", shape=[2], data="AAAAAAAA8D8AAAAAAAAAQA==")
     bad = [dict(dtype="|O", shape=[1], data="AA=="), dict(dtype="<f8", shape=[10**9], data=""),

@@ -25,71 +25,28 @@ import jupytext
 import nbformat
 import numpy as np
 import pytest
-
 from smallpert.course import homework
-from smallpert.course.homework import (ANSWERS, EXERCISES, N_VARIANTS, Checker, CheckFailure, HomeworkError,
-                                variant_index)
+from smallpert.course.homework import (
+    ANSWERS,
+    EXERCISES,
+    N_VARIANTS,
+    Checker,
+    CheckFailure,
+    HomeworkError,
+    variant_index,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
-from tools import grade  # noqa: E402
+from tests.homework.helpers import SID, failing, ids_for, score, solve
 from tools import homework_reference as ref  # noqa: E402
 
 pytestmark = pytest.mark.grading
 RELEASE = ROOT / "book" / "homework" / "student"
 
 
-def ids_for(ex, wanted=(1, 2)):
-    """Student ids whose variants are ``wanted`` (by the documented rule)."""
-    out, k = {}, 0
-    while len(out) < len(wanted):
-        sid = f"s{k:05d}"
-        v = variant_index(ex, sid)
-        if v in wanted and v not in out:
-            out[v] = sid
-        k += 1
-    return [out[v] for v in wanted]
-
-
 def class_ids(n=40, seed=20):
     rng = random.Random(seed)
     return [f"s{rng.randrange(10**6):06d}" for _ in range(n)]
-
-
-_CACHE = {}
-
-
-def solve(ex, sid):
-    """Run the master's code cells (not the tests) with STUDENT_ID = sid; return the answers."""
-    if (ex, sid) not in _CACHE:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        nb = jupytext.read(ROOT / "chapters" / "homework" / f"{ex}.md")
-        ns = {}
-        for cell in nb.cells:
-            if cell.cell_type != "code" or "test" in cell.metadata.get("tags", []):
-                continue
-            src = cell.source.replace('STUDENT_ID = ""', f"STUDENT_ID = {sid!r}")
-            exec(compile(src, f"<{ex}>", "exec"), ns)
-        _CACHE[ex, sid] = {n: (ns[n] if isinstance(ns[n], str) else np.asarray(ns[n]))
-                           for n in ANSWERS[ex] if n in ns and ns[n] is not Ellipsis}
-    return dict(_CACHE[ex, sid])
-
-
-def spec(ex):
-    return json.loads((ROOT / "book" / "homework" / "autograder" / f"{ex}.json").read_text())
-
-
-def score(ex, sid, answers):
-    return {r["test"]: r for r in grade.run_tests(spec(ex), sid, answers)}
-
-
-SID = "s000001"
-
-
-def failing(ex, answers, sid=SID):
-    rows = score(ex, sid, answers)
-    return {t: r["message"] for t, r in rows.items() if r["points"] < r["max_points"]}
 
 
 # --- variants ---------------------------------------------------------------------------------
@@ -561,7 +518,6 @@ def test_hw16_9_closed_loop_independently():
     rudder loop closed by control.feedback on the lateral model (washout as a transfer
     function) has the reference Dutch roll among its poles, at the target damping."""
     import control
-
     from smallpert.linear.analysis import lateral_analysis
 
     for k in (1, 2, 3, 4, 5, 16, 36):
@@ -619,7 +575,6 @@ def test_hw16_2_reference_against_the_library_derivation():
     (a separate derivation) at every variant's reference, and its body rates satisfy the
     gimbal equations 16.10c with Phi_dot = Theta_dot = 0."""
     import sympy as sp
-
     from smallpert.symbolic import linearize as lz
 
     lin, dG = lz.linear_translational(), lz.gravity_perturbation()

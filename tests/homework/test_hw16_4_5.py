@@ -10,16 +10,14 @@ varies, no reference value in the checker) cover these two exercises as well.
 import math
 from pathlib import Path
 
-import jupytext
 import numpy as np
 import pytest
 import sympy as sym
-
 from smallpert.course import homework
-from smallpert.course.homework import ANSWERS, MC, N_VARIANTS, variant_index
+from smallpert.course.homework import MC, N_VARIANTS
 
 ROOT = Path(__file__).resolve().parents[2]
-from tools import grade
+from tests.homework.helpers import failing, ids_for, score, solve
 from tools import homework_reference as ref
 
 pytestmark = pytest.mark.grading
@@ -31,28 +29,7 @@ def refs(ex, k):
 
 
 def sid_for(ex, k):
-    return next(s for s in (f"s{j:05d}" for j in range(5000)) if variant_index(ex, s) == k)
-
-
-def solve(ex, sid):
-    """The master's code cells (tests left out) with STUDENT_ID = sid; the answers."""
-    nb = jupytext.read(ROOT / "chapters" / "homework" / f"{ex}.md")
-    ns = {}
-    for cell in nb.cells:
-        if cell.cell_type == "code" and "test" not in cell.metadata.get("tags", []):
-            exec(compile(cell.source.replace('STUDENT_ID = ""', f"STUDENT_ID = {sid!r}"), f"<{ex}>", "exec"), ns)
-    return {n: (ns[n] if isinstance(ns[n], str) else np.asarray(ns[n])) for n in ANSWERS[ex] if n in ns}
-
-
-def score(ex, sid, answers):
-    import json
-
-    spec = json.loads((ROOT / "book" / "homework" / "autograder" / f"{ex}.json").read_text())
-    return {r["test"]: r for r in grade.run_tests(spec, sid, answers)}
-
-
-def failing(ex, sid, answers):
-    return {t: r["message"] for t, r in score(ex, sid, answers).items() if r["points"] < r["max_points"]}
+    return ids_for(ex, (k,))[0]
 
 
 # --- hw16-4 ------------------------------------------------------------------------------------
@@ -140,7 +117,7 @@ def test_hw16_4_classic_mistakes_score_less():
     a["n_jet"] = wrong["n_jet"]["lapse_sign"]
     a["XdT"] = wrong["XdT"]["no_setting"]
     a["zeta_ph_jet"] = wrong["zeta_ph_jet"]["constant_thrust"]
-    bad = failing("hw16-4", sid, a)
+    bad = failing("hw16-4", a, sid)
     assert set(bad) == {"engine contributions to X_u: Xu_T_power", "local exponent of the jet",
                         "throttle derivative", "phugoid damping with the lapse"}
     assert "dynamic pressure" in bad["engine contributions to X_u: Xu_T_power"]
@@ -206,7 +183,7 @@ def test_hw16_5_classic_mistakes_score_less():
     a["Minv_lon"] = wrong["Minv_lon"]["no_factor"]
     a["c_pitch"] = wrong["c_pitch"]["half_p2"]
     a["c_lat"] = wrong["c_lat"]["no_inertia_coupling"]
-    bad = failing("hw16-5", sid, a)
+    bad = failing("hw16-5", a, sid)
     assert set(bad) == {"inverse of the mass matrix", "coupling by a steady roll rate: c_pitch",
                         "coupling by a steady roll rate: c_lat"}
     assert "1/(1 - Z_wdot)" in bad["inverse of the mass matrix"]
@@ -214,7 +191,7 @@ def test_hw16_5_classic_mistakes_score_less():
     assert "2x2" in bad["coupling by a steady roll rate: c_lat"]
     a = solve("hw16-5", sid)
     a["c_lat"] = wrong["c_lat"]["degrees"]
-    assert "180/pi" in failing("hw16-5", sid, a)["coupling by a steady roll rate: c_lat"]
+    assert "180/pi" in failing("hw16-5", a, sid)["coupling by a steady roll rate: c_lat"]
 
 
 # --- both ----------------------------------------------------------------------------------------
